@@ -22,6 +22,10 @@ class ConfigError(ValueError):
     """A configuration value that the workflow cannot run with."""
 
 
+#: The JSON Schema of config.yaml: keys, types, bounds and the one source of every default.
+SCHEMA_PATH = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+
+
 def embedded_offsets() -> Path:
     """Path of the S175 offsets shipped with the package."""
     return Path(str(resources.files("twostep") / "data" / "s175_offsets.csv"))
@@ -189,7 +193,25 @@ def encounter_frequency_range(config: dict) -> tuple[float, float]:
     return min(we), max(we)
 
 
-def check_config(config: dict, schema_path) -> dict:
+def load_config(path) -> dict:
+    """Read a config.yaml, validate it and fill in the schema's defaults (:func:`check_config`)."""
+    config = yaml.safe_load(Path(path).read_text()) or {}
+    return check_config(config, SCHEMA_PATH)
+
+
+def schema_defaults(section: str) -> dict:
+    """The schema's default of every key of config section ``section``."""
+    schema = yaml.safe_load(SCHEMA_PATH.read_text())
+    return {k: v.get("default") for k, v in schema["properties"][section]["properties"].items()}
+
+
+def batches(case_ids: list[str], cases_per_batch: int) -> dict[str, list[str]]:
+    """Case ids in batches of ``cases_per_batch``, in config order: ``batch1`` -> [ids], ..."""
+    n = max(1, int(cases_per_batch))
+    return {f"batch{i // n + 1}": case_ids[i : i + n] for i in range(0, len(case_ids), n)}
+
+
+def check_config(config: dict, schema_path=SCHEMA_PATH) -> dict:
     """Validate ``config`` in place (defaults filled in); raise :class:`ConfigError` listing every problem."""
     schema = yaml.safe_load(Path(str(schema_path)).read_text())
     errors = _schema_errors(config, schema)

@@ -1,425 +1,50 @@
-"""CSV files of the workflow: column names, units and meanings, defined once.
+"""Reading and writing the workflow's tables, each checked against its entry in :data:`TABLES`.
 
-Every CSV that a stage writes goes through :func:`write_table`, which checks that the
-columns are exactly the documented ones and that every number is finite, and writes the
-file atomically (to a temporary file that is renamed), so that a failed stage never leaves
-a partial or silently wrong CSV behind.
+One reader (:func:`read_table`) and one writer (:func:`write_tables`) for every stage. A table is
+held as :class:`Columns`, an ordered mapping of column name to numpy array, so that the per-case
+stages run without pandas (its import alone costs more than a case's physics); the stages that
+want a DataFrame call :meth:`Columns.to_pandas`, and :func:`write_tables` takes either.
 
-The README's tables of output columns are generated from :data:`TABLES` (see
-``tests/test_docs.py``, which fails when the two disagree).
+Every table is written through a temporary file that is renamed, after every table of the call
+has been checked (exactly the documented columns, every number finite), so that a failed stage
+never leaves a partial or silently wrong CSV behind. CSV rows are written by pyarrow's C++ writer,
+numbers as the shortest text that reads back exactly (rounded first to ``Table.digits``
+significant digits where the table says so); a ``.csv.gz`` path is gzip-compressed.
 """
 
 from __future__ import annotations
 
 import os
 import tempfile
-from dataclasses import dataclass
 from pathlib import Path
+from typing import Mapping
 
 import numpy as np
-import pandas as pd
 import pyarrow as pa
 import pyarrow.csv as pa_csv
 
+from twostep.tables import TABLES, Table
 
-@dataclass(frozen=True)
-class Table:
-    """One output file: its path below the results folder, and its columns.
-
-    ``columns`` maps each column name to its meaning; the unit is part of the name
-    (``x_m``, ``a33_kg_m``) and repeated in brackets in the meaning.
-    """
-
-    path: str
-    description: str
-    columns: dict[str, str]
-    #: columns that may be empty (a value the reference does not give); all others must be finite
-    optional: frozenset = frozenset()
+__all__ = ["TABLES", "Table", "Columns", "columns", "read_table", "write_tables", "round_significant"]
 
 
-TABLES: dict[str, Table] = {}
+class Columns(dict):
+    """A table as an ordered mapping of column name to a 1-D numpy array (text columns as object arrays)."""
 
+    @property
+    def n_rows(self) -> int:
+        """Number of rows."""
+        return len(next(iter(self.values()))) if self else 0
 
-def _table(key: str, path: str, description: str, columns: dict[str, str], optional=()) -> Table:
-    TABLES[key] = Table(path, description, columns, frozenset(optional))
-    return TABLES[key]
+    def to_pandas(self):
+        """The table as a pandas DataFrame (pandas is imported here, not before)."""
+        import pandas as pd
 
+        return pd.DataFrame(dict(self))
 
-# --------------------------------------------------------------------------- hull stage
-_table(
-    "sections",
-    "results/hull/sections.csv",
-    "One row per strip: the strip's position and its section at the design draught.",
-    {
-        "strip": "Strip number, 0 at the aft end [-]",
-        "x_m": "Longitudinal position of the strip centre from the AP, positive forward [m]",
-        "x_aft_m": "Aft boundary of the strip [m]",
-        "x_fore_m": "Forward boundary of the strip [m]",
-        "keel_z_m": "Height of the section's lowest point above the baseline [m]",
-        "breadth_m": "Waterline breadth at the design draught [m]",
-        "draught_m": "Local draught: design draught minus keel height, 0 if the keel is above the waterline [m]",
-        "area_m2": "Submerged section area at the design draught [m^2]",
-        "deck_breadth_m": "Breadth at the deck after the flare extension [m]",
-    },
-)
-_table(
-    "contours",
-    "results/hull/contours.csv",
-    "The section contour of every strip, from its keel up to the deck (half-breadth against "
-    "height), for the conformal mapping and the impact added mass.",
-    {
-        "strip": "Strip number [-]",
-        "x_m": "Longitudinal position of the strip centre from the AP [m]",
-        "z_m": "Height above the baseline, increasing within a strip [m]",
-        "half_breadth_m": "Half-breadth of the section at that height [m]",
-        "extended": "1 where the point lies above the given offsets (flare extension rule), else 0 [-]",
-    },
-)
-_table(
-    "hydrostatics",
-    "results/hull/hydrostatics.csv",
-    "Hydrostatics of the strip model at the design draught (long format).",
-    {
-        "quantity": "Name of the quantity",
-        "value": "Its value",
-        "unit": "Its unit",
-    },
-)
-_table(
-    "mass",
-    "results/hull/mass.csv",
-    "Mass distribution of the hull girder, one row per strip.",
-    {
-        "strip": "Strip number [-]",
-        "x_m": "Longitudinal position of the strip centre from the AP [m]",
-        "mass_kg_m": "Structural and cargo mass per unit length [kg/m]",
-    },
-)
-_table(
-    "stiffness",
-    "results/hull/stiffness.csv",
-    "Hull-girder stiffness distribution, one row per strip.",
-    {
-        "strip": "Strip number [-]",
-        "x_m": "Longitudinal position of the strip centre from the AP [m]",
-        "ei_nm2": "Vertical bending stiffness E I [N m^2]",
-        "shear_area_m2": "Effective vertical shear area (kappa A) [m^2]",
-        "shear_modulus_pa": "Shear modulus G [Pa]",
-    },
-)
-
-# --------------------------------------------------------------------------- hydro stage
-# (tables of the hydro stage: sectional_coefficients, impact_added_mass)
-_table(
-    "sectional_coefficients",
-    "results/hydro/sectional_coefficients.csv",
-    "Heave added mass, damping and radiated-wave amplitude ratio of every strip over the frequency "
-    "grid (Ursell-Tasai multipole method on the conformally mapped section, deep water); long "
-    "format, one row per strip and frequency.",
-    {
-        "strip": "Strip number [-]",
-        "x_m": "Longitudinal position of the strip centre from the AP [m]",
-        "omega_rad_s": "Frequency of oscillation [rad/s]",
-        "a33_kg_m": "Heave added mass per unit length [kg/m]",
-        "b33_kg_m_s": "Heave damping per unit length [kg/(m s)]",
-        "amplitude_ratio": "Radiated wave amplitude over heave amplitude [-]",
-    },
-)
-_table(
-    "impact_added_mass",
-    "results/hydro/impact_added_mass.csv",
-    "Infinite-frequency heave added mass of the part of every strip's section below an immersion "
-    "d (free surface phi = 0 at that level), from the keel up to the deck, and its derivative, for "
-    "momentum slamming.",
-    {
-        "strip": "Strip number [-]",
-        "x_m": "Longitudinal position of the strip centre from the AP [m]",
-        "draught_m": "Immersion d, measured from the strip's keel [m]",
-        "breadth_m": "Waterline breadth of the section at that immersion [m]",
-        "m_inf_kg_m": "Infinite-frequency added mass per unit length of the part below d [kg/m]",
-        "dm_inf_dd_kg_m2": "Derivative of m_inf with respect to the immersion d [kg/m^2]",
-    },
-)
-
-# --------------------------------------------------------------------------- linear stage
-# (tables of the transfer_functions and linear stages)
-_table(
-    "transfer_functions",
-    "results/linear/transfer_functions.csv",
-    "Linear strip-theory transfer functions in regular head waves at the configured speed (long "
-    "format): per wavelength, quantity and position, the amplitude per unit wave amplitude and the "
-    "phase. A quantity Q follows Q(t) = amplitude A cos(omega_e t + phase) in the wave "
-    "zeta(x, t) = A cos(omega_e t + k x), i.e. the phase is referred to the wave crest at the AP. "
-    "Heave up, pitch bow-down, relative motion r = s - zeta (positive when the hull rises "
-    "relative to the water), bending moment hogging positive, shear force = net upward load on "
-    "the part of the hull forward of the cut. Still-water loads excluded.",
-    {
-        "wavelength_over_length": "Wavelength over Lpp [-]; the grid plus every case wavelength exactly",
-        "wavelength_m": "Wavelength [m]",
-        "omega_rad_s": "Wave frequency [rad/s]",
-        "encounter_omega_rad_s": "Encounter frequency omega + k U [rad/s]",
-        "quantity": "heave (at the CG), pitch, relative_motion (FP, AP, every strip centre), "
-        "vertical_acceleration (AP, SS5, FP), shear_force and bending_moment (every strip boundary, "
-        "SS2, SS5, SS7.5)",
-        "x_m": "Position of the quantity from the AP [m] (the CG for heave and pitch)",
-        "amplitude": "Amplitude per unit wave amplitude, in the unit of the unit column",
-        "unit": "Unit of amplitude: m/m, rad/m, m/s^2/m, N/m or N m/m",
-        "phase_deg": "Phase lead over the wave crest at the AP [deg], in (-180, 180]",
-    },
-)
-_table(
-    "linear",
-    "results/cases/{case}/linear.csv",
-    "Regular-wave time histories of the linear step over linear.n_periods encounter periods, "
-    "t = 0 where pitch crosses zero bow-up (pitch is positive bow-down, so pitch decreases "
-    "through zero there). Heave up, relative motion r = s - zeta (positive when the hull rises "
-    "relative to the water), VBM hogging positive, still-water moment excluded.",
-    {
-        "t_s": "Time [s]",
-        "wave_fp_m": "Incident-wave elevation at the FP [m]",
-        "wave_ss5_m": "Incident-wave elevation amidships (SS5) [m]",
-        "wave_ap_m": "Incident-wave elevation at the AP [m]",
-        "heave_m": "Heave of the CG, up [m]",
-        "pitch_deg": "Pitch, bow-down positive [deg]",
-        "relative_motion_fp_m": "Relative motion at the FP, hull up relative to the water [m]",
-        "relative_motion_ap_m": "Relative motion at the AP [m]",
-        "acceleration_fp_m_s2": "Vertical acceleration at the FP, up [m/s^2]",
-        "acceleration_ss5_m_s2": "Vertical acceleration amidships [m/s^2]",
-        "acceleration_ap_m_s2": "Vertical acceleration at the AP [m/s^2]",
-        "vbm_ss2_knm": "Wave-frequency vertical bending moment at SS2 (0.2 L), hogging + [kN m]",
-        "vbm_ss5_knm": "Wave-frequency vertical bending moment at SS5 (0.5 L) [kN m]",
-        "vbm_ss75_knm": "Wave-frequency vertical bending moment at SS7.5 (0.75 L) [kN m]",
-    },
-)
-_table(
-    "relative_motion",
-    "results/cases/{case}/relative_motion.csv",
-    "Relative motion and relative velocity of every strip with x_m >= 0.5 L (the forebody range "
-    "of the slamming stage), on the time axis of linear.csv (long format).",
-    {
-        "t_s": "Time [s], as in linear.csv",
-        "strip": "Strip number [-]",
-        "x_m": "Strip centre from the AP [m]",
-        "relative_motion_m": "Relative motion r = s - zeta, positive when the hull rises relative to the water [m]",
-        "relative_velocity_m_s": "Substantial derivative Dr/Dt = dr/dt - U dr/dx (rate seen by the water "
-        "passing the section); negative while the section enters the water [m/s]",
-    },
-)
-_table(
-    "summary_linear",
-    "results/cases/{case}/summary_linear.csv",
-    "The Table 3 items of Watanabe & Guedes Soares (1999) as double amplitudes (maximum minus "
-    "minimum over an encounter period) of the linear response; the superpose stage adds the "
-    "two-step values in summary.csv.",
-    {
-        "item": "PITCH, RwFP, RwAP, VaFP, VaAP, VBM7.5, VBM5, VBM2",
-        "linear": "Double amplitude of the linear (step 1) response, in the unit of the unit column",
-        "unit": "deg, m, m/s^2 or kN m",
-    },
-)
-
-# --------------------------------------------------------------------------- modes stage
-# (tables of the modes stage: mode_frequencies, mode_shapes)
-_table(
-    "mode_frequencies",
-    "results/modes/frequencies.csv",
-    "Vertical modes of the hull girder (free-free beam): the rigid heave and pitch modes, then "
-    "the 2-node, 3-node, ... elastic modes. Every mode is scaled to a unit upward deflection at "
-    "the forward end of the hull (FP): the modal coordinate is the bow deflection [m].",
-    {
-        "mode": "Mode number: 0 heave, 1 pitch, 2 the 2-node mode, 3 the 3-node mode, ... [-]",
-        "name": "Mode name: heave, pitch, 2-node, 3-node, ...",
-        "dry_hz": "Natural frequency in vacuo (structural mass only), 0 for the rigid modes [Hz]",
-        "wet_hz": "Natural frequency with the infinite-frequency added mass, 0 for the rigid modes [Hz]",
-        "generalised_mass_kg": "Generalised mass of the wet mode, u^T M u with unit bow deflection [kg]",
-        "generalised_stiffness_n_m": "Generalised stiffness of the wet mode, u^T K u = (2 pi wet_hz)^2 "
-        "generalised_mass_kg, 0 for the rigid modes [N/m]",
-        "damping_ratio": "Viscous damping ratio from the logarithmic decrement, 0 for the rigid modes [-]",
-    },
-)
-_table(
-    "mode_shapes",
-    "results/modes/shapes.csv",
-    "Wet mode shapes at the FE nodes per unit modal coordinate (unit upward bow deflection). "
-    "Deflection positive up; rotation positive bow-side up (w' without shear); bending moment "
-    "hogging positive, M = -EI psi'; shear force V = dM/dx = kappa G A (w' - psi), the upward "
-    "force of the hull forward of x on the hull aft of x. Rigid modes: zero moment and shear.",
-    {
-        "x_m": "FE node position from the AP, positive forward [m]",
-        "mode": "Mode number, as in frequencies.csv [-]",
-        "deflection_m": "Vertical deflection, positive up, per unit modal coordinate [m]",
-        "rotation_rad": "Rotation of the cross-section psi, positive bow-side up, per unit modal coordinate [rad]",
-        "bending_moment_nm": "Vertical bending moment, hogging positive, per unit modal coordinate [N m]",
-        "shear_force_n": "Vertical shear force V = dM/dx, per unit modal coordinate [N]",
-    },
-)
-
-# --------------------------------------------------------------------------- whipping stage
-_table(
-    "whipping",
-    "results/cases/{case}/whipping.csv",
-    "Whipping (slam-induced) vertical bending moment and shear force at SS2, SS5 and SS7.5 by "
-    "modal superposition and force summation, on the time axis of linear.csv. Hogging positive; "
-    "shear = net upward load on the hull forward of the cut.",
-    {
-        "t_s": "Time [s], as in linear.csv",
-        "vbm_ss2_knm": "Whipping VBM at SS2 (0.2 L) [kN m]",
-        "vbm_ss5_knm": "Whipping VBM at SS5 (0.5 L) [kN m]",
-        "vbm_ss75_knm": "Whipping VBM at SS7.5 (0.75 L) [kN m]",
-        "shear_ss2_kn": "Whipping shear force at SS2 [kN]",
-        "shear_ss5_kn": "Whipping shear force at SS5 [kN]",
-        "shear_ss75_kn": "Whipping shear force at SS7.5 [kN]",
-        "acceleration_ap_m_s2": "Vertical acceleration of the whipping modes (elastic and rigid) at the AP, up [m/s^2]",
-        "acceleration_fp_m_s2": "Vertical acceleration of the whipping modes at the FP, up [m/s^2]",
-    },
-)
-_table(
-    "whipping_modes",
-    "results/cases/{case}/whipping_modes.csv",
-    "Modal coordinates of the whipping response (long format); modes as in "
-    "results/modes/frequencies.csv, each scaled to unit upward bow deflection.",
-    {
-        "t_s": "Time [s]",
-        "mode": "Mode number (0 heave, 1 pitch, 2 the 2-node mode, ...) [-]",
-        "coordinate_m": "Modal coordinate: the bow deflection of the mode [m]",
-        "velocity_m_s": "Its rate [m/s]",
-        "acceleration_m_s2": "Its second rate [m/s^2]",
-        "modal_force_n": "Generalised slam force on the mode [N]",
-    },
-)
-_table(
-    "whipping_sections",
-    "results/cases/{case}/whipping_sections.csv",
-    "Whipping VBM and shear at every strip boundary (long format), for the envelope.",
-    {
-        "t_s": "Time [s]",
-        "x_m": "Cut position from the AP [m]",
-        "vbm_knm": "Whipping VBM, hogging positive [kN m]",
-        "shear_kn": "Whipping shear force [kN]",
-    },
-)
-
-# --------------------------------------------------------------------------- superpose and benchmark stages
-_table(
-    "total",
-    "results/cases/{case}/total.csv",
-    "Vertical bending moment at SS2, SS5 and SS7.5: wave-frequency (step 1), whipping (step 2) "
-    "and their sum, on the time axis of linear.csv. Hogging positive.",
-    {
-        "t_s": "Time [s]",
-        "vbm_ss2_linear_knm": "Wave-frequency VBM at SS2 [kN m]",
-        "vbm_ss2_whipping_knm": "Whipping VBM at SS2 [kN m]",
-        "vbm_ss2_total_knm": "Total VBM at SS2 [kN m]",
-        "vbm_ss5_linear_knm": "Wave-frequency VBM at SS5 [kN m]",
-        "vbm_ss5_whipping_knm": "Whipping VBM at SS5 [kN m]",
-        "vbm_ss5_total_knm": "Total VBM at SS5 [kN m]",
-        "vbm_ss75_linear_knm": "Wave-frequency VBM at SS7.5 [kN m]",
-        "vbm_ss75_whipping_knm": "Whipping VBM at SS7.5 [kN m]",
-        "vbm_ss75_total_knm": "Total VBM at SS7.5 [kN m]",
-    },
-)
-_table(
-    "summary",
-    "results/cases/{case}/summary.csv",
-    "The Table 3 items as double amplitudes over the steady encounter cycle, linear (step 1) and "
-    "two-step (linear + whipping), and for every moment the largest hogging and the largest "
-    "sagging value separately (items VBM5_hogging, VBM5_sagging, ..., positive magnitudes). "
-    "Pitch and relative motions are those of step 1; the accelerations add the whipping modes'.",
-    {
-        "item": "PITCH, RwFP, RwAP, VaFP, VaAP, VBM7.5, VBM5, VBM2, and VBM*_hogging, VBM*_sagging",
-        "linear": "Value of the linear response [unit column]",
-        "two_step": "Value of the two-step response [unit column]",
-        "unit": "deg, m, m/s^2 or kN m",
-    },
-)
-_table(
-    "envelope",
-    "results/cases/{case}/envelope.csv",
-    "Maximum hogging and sagging VBM along the hull over the last encounter period (the steady "
-    "cycle), linear and total (as the study's Fig. 6). Both as positive magnitudes.",
-    {
-        "x_m": "Cut position from the AP (every strip boundary) [m]",
-        "hogging_linear_knm": "Largest hogging moment of the linear response [kN m]",
-        "sagging_linear_knm": "Largest sagging moment of the linear response [kN m]",
-        "hogging_total_knm": "Largest hogging moment of the total (linear + whipping) [kN m]",
-        "sagging_total_knm": "Largest sagging moment of the total [kN m]",
-    },
-)
-_STUDY = {f"study_{p}": f"Study's program {p}: double amplitude, VBM converted to kN m [unit column]" for p in ("A", "B", "C", "D", "E", "F", "B*")}
-_table(
-    "table3",
-    "results/benchmark/table3.csv",
-    "Our values beside Table 3 of Watanabe & Guedes Soares (1999), for every configured case that "
-    "the study has and every item: double amplitudes. A-E elastic-hull codes, F and B* rigid, "
-    "Linear the study's linear strip method. Empty where the paper gives no value.",
-    {
-        "case": "Case id",
-        "wavelength_over_length": "lambda/L [-]",
-        "wavelength_over_height": "lambda/H [-]",
-        "item": "PITCH, RwFP, RwAP, VaFP, VaAP, VBM7.5, VBM5, VBM2",
-        "unit": "deg, m, m/s^2 or kN m",
-        "ours_linear": "Our linear (step 1) double amplitude [unit]",
-        "ours_two_step": "Our two-step (linear + whipping) double amplitude [unit]",
-        **_STUDY,
-        "study_Linear": "The study's linear strip method [unit]",
-        "ratio_linear": "ours_linear / study_Linear [-]",
-        "elastic_min": "Smallest of the elastic-hull programs A-E [unit]",
-        "elastic_max": "Largest of the elastic-hull programs A-E [unit]",
-        "two_step_vs_elastic": "below, within or above the A-E scatter: where ours_two_step falls",
-        "vbm_unit_of_study": "For VBM rows: the unit the study's printed numbers were found to be in",
-    },
-    optional=[*_STUDY, "study_Linear", "ratio_linear", "elastic_min", "elastic_max"],
-)
-_table(
-    "vbm_unit",
-    "results/benchmark/vbm_unit.csv",
-    "Which unit the study's printed VBM values are in, inferred from our linear VBM.",
-    {
-        "unit": "kN m or tf m",
-        "knm_per_printed_unit": "Factor applied to the study's VBM values [kN m per printed unit]",
-        "reason": "How it was decided",
-    },
-)
-
-# --------------------------------------------------------------------------- slamming stage
-_table(
-    "slam_events",
-    "results/cases/{case}/slam_events.csv",
-    "Slam events of the forebody strips (x >= slamming.forebody_from_x_over_l L), in time order. "
-    "Immersion d = T(x) - r (keel below the water surface), immersion rate -Dr/Dt. A bottom slam: "
-    "the emerged keel re-enters faster than the threshold; a momentum impact: every entry phase "
-    "(immersion rate > 0) with the section in the water. Forces per unit length, upward.",
-    {
-        "event": "Event number, in time order [-]",
-        "strip": "Strip number [-]",
-        "x_m": "Strip centre from the AP [m]",
-        "kind": "bottom or momentum",
-        "t_s": "Event instant: keel re-entry (bottom) or peak of the momentum force (momentum) [s]",
-        "t_start_s": "Start of the force pulse [s]",
-        "t_end_s": "End of the force pulse [s]",
-        "entry_velocity_m_s": "Immersion rate at t_s: the re-entry velocity (bottom), the rate at the peak force (momentum) [m/s]",
-        "peak_force_kn_m": "Peak force of the pulse per unit length [kN/m]",
-        "impulse_kn_s_m": "Time integral of the force over the pulse per unit length [kN s/m]",
-        "time_above_deck_s": "Time the water stood above the deck of the strip (d above the deck immersion) "
-        "from the start of this entry phase to the start of the next; green water, outside the method [s]",
-        "complete": "1 if the entry phase lies wholly inside the time history, 0 if cut by its start or end [-]",
-    },
-)
-_table(
-    "slam_loads",
-    "results/cases/{case}/slam_loads.csv",
-    "Impact force per unit length on every forebody strip on the time axis of relative_motion.csv "
-    "(long format), upward positive, zero while the section leaves the water. The two columns add "
-    "up to the total impact load: during the bottom phase of a bottom slam the bottom model "
-    "replaces the momentum force.",
-    {
-        "t_s": "Time [s], as in relative_motion.csv",
-        "strip": "Strip number [-]",
-        "x_m": "Strip centre from the AP [m]",
-        "f_bottom_kn_m": "Bottom-slamming force (slamming.bottom_model) [kN/m]",
-        "f_momentum_kn_m": "Momentum-slamming force (dm_inf/dd)(dd/dt)^2 during entry [kN/m]",
-    },
-)
+    def where(self, mask) -> "Columns":
+        """The rows where ``mask`` is true."""
+        return Columns({k: v[mask] for k, v in self.items()})
 
 
 def columns(key: str) -> list[str]:
@@ -427,60 +52,67 @@ def columns(key: str) -> list[str]:
     return list(TABLES[key].columns)
 
 
-def check_table(df: pd.DataFrame, key: str) -> None:
-    """Check that ``df`` is the documented table ``key``.
+def round_significant(values, digits: int) -> np.ndarray:
+    """``values`` rounded to ``digits`` significant digits (finite non-zero values; others as they are).
 
-    Raises
-    ------
-    ValueError
-        If the columns are not exactly the documented ones, or a numeric column holds a
-        NaN or an infinite value (a wrong number must never reach a CSV).
+    The result is the double nearest to the rounded decimal, so that its shortest text has at most
+    ``digits`` significant digits.
     """
+    x = np.asarray(values, dtype=float)
+    out = x.copy()
+    nz = np.isfinite(x) & (x != 0.0)
+    if not nz.any():
+        return out
+    v = x[nz]
+    k = digits - 1 - np.floor(np.log10(np.abs(v))).astype(int)  # decimal places kept
+    p = 10.0 ** np.abs(k)
+    out[nz] = np.where(k >= 0, np.round(v * p) / p, np.round(v / p) * p)
+    return out
+
+
+def _as_columns(table, key: str) -> Columns:
+    """``table`` (a DataFrame or a mapping of arrays) as :class:`Columns` in the documented order, checked."""
+    names = list(table.columns) if hasattr(table, "columns") and not isinstance(table, Mapping) else list(table)
     expected = columns(key)
-    if list(df.columns) != expected:
-        raise ValueError(
-            f"table {key!r}: columns {list(df.columns)} differ from the documented {expected}"
-        )
-    numeric = df.drop(columns=list(TABLES[key].optional)).select_dtypes(include=[np.number])
-    bad = ~np.isfinite(numeric.to_numpy(dtype=float))
-    if bad.any():
-        row, col = np.argwhere(bad)[0]
-        raise ValueError(
-            f"table {key!r}: column {numeric.columns[col]!r} row {row} is "
-            f"{numeric.iat[row, col]!r}; every value must be finite"
-        )
+    if names != expected:
+        raise ValueError(f"table {key!r}: columns {names} differ from the documented {expected}")
+    cols = Columns((c, np.asarray(table[c])) for c in names)
+    n = {len(v) for v in cols.values()}
+    if len(n) > 1:
+        raise ValueError(f"table {key!r}: columns of different lengths {sorted(n)}")
+    optional = TABLES[key].optional
+    for c, v in cols.items():
+        if c in optional or v.dtype.kind not in "biuf":
+            continue
+        bad = ~np.isfinite(v.astype(float))
+        if bad.any():
+            row = int(np.argmax(bad))
+            raise ValueError(f"table {key!r}: column {c!r} row {row} is {v[row]!r}; every value must be finite")
+    return cols
 
 
-def write_table(df: pd.DataFrame, path: str | os.PathLike, key: str) -> None:
-    """Check ``df`` as the documented table ``key`` (:func:`check_table`) and write it atomically."""
-    check_table(df, key)
-    write_csv_atomic(df, path)
+def _arrow_table(cols: Columns, digits: int | None) -> pa.Table:
+    arrays = {}
+    for c, v in cols.items():
+        if v.dtype.kind == "f" and digits is not None:
+            v = round_significant(v, digits)
+        elif v.dtype.kind in "OUS":
+            v = np.array(["" if x is None else str(x) for x in v], dtype=object)
+        arrays[c] = pa.array(v)
+    return pa.table(arrays)
 
 
-def write_tables(tables: dict[str, tuple[pd.DataFrame, str | os.PathLike]]) -> None:
-    """Check every table first, then write them all: one bad table writes none."""
-    for key, (df, _) in tables.items():
-        check_table(df, key)
-    for df, path in tables.values():
-        write_csv_atomic(df, path)
-
-
-def write_csv_atomic(df: pd.DataFrame, path: str | os.PathLike) -> None:
-    """Write a CSV through a temporary file in the same folder, then rename it.
-
-    Numbers are written at full precision (they read back bit for bit); text is quoted.
-    """
-    path = Path(path)
+def _write_atomic(cols: Columns, path: Path, table: Table) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "wb") as fh:
-            # header by hand (pyarrow would quote it); the rows by pyarrow's C++ writer, which
-            # writes the shortest representation that reads back exactly, ten times faster than
-            # pandas' formatter on the long time-history tables
-            fh.write((",".join(map(str, df.columns)) + "\n").encode())
-            table = pa.Table.from_pandas(df.reset_index(drop=True), preserve_index=False)
-            pa_csv.write_csv(table, fh, pa_csv.WriteOptions(include_header=False, quoting_style="needed"))
+        with os.fdopen(fd, "wb") as raw:
+            sink = pa.CompressedOutputStream(raw, "gzip") if path.name.endswith(".gz") else pa.PythonFile(raw, mode="w")
+            # the header by hand (pyarrow would quote it), the rows by pyarrow's C++ writer
+            sink.write((",".join(cols) + "\n").encode())
+            options = pa_csv.WriteOptions(include_header=False, quoting_style="needed")
+            pa_csv.write_csv(_arrow_table(cols, table.digits), sink, options)
+            sink.close()
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -488,10 +120,56 @@ def write_csv_atomic(df: pd.DataFrame, path: str | os.PathLike) -> None:
         raise
 
 
-def read_table(path: str | os.PathLike, key: str) -> pd.DataFrame:
-    """Read a table written by :func:`write_table` and check its columns."""
-    df = pd.read_csv(path)
+def write_tables(tables: Mapping[str, tuple]) -> None:
+    """Check every table, then write them all: one bad table writes none.
+
+    Parameters
+    ----------
+    tables : mapping
+        Table key (of :data:`TABLES`) -> (table, path); the table is a pandas DataFrame or a mapping
+        of column name to array, with exactly the documented columns.
+    """
+    checked = [(_as_columns(t, key), Path(p), TABLES[key]) for key, (t, p) in tables.items()]
+    for cols, path, table in checked:
+        _write_atomic(cols, path, table)
+
+
+def write_table(table, path: str | os.PathLike, key: str) -> None:
+    """Check and write one table, see :func:`write_tables`."""
+    write_tables({key: (table, path)})
+
+
+def read_table(path: str | os.PathLike, key: str) -> Columns:
+    """Read the table ``key`` from ``path`` and check that its columns are the documented ones.
+
+    Raises
+    ------
+    ValueError
+        If the file's columns differ from those of ``TABLES[key]``.
+    """
     expected = columns(key)
-    if list(df.columns) != expected:
-        raise ValueError(f"{path}: columns {list(df.columns)} differ from the documented {expected}")
-    return df
+    text_columns = {c: pa.string() for c in expected if c in _TEXT_COLUMNS}
+    data = pa_csv.read_csv(
+        str(path),
+        convert_options=pa_csv.ConvertOptions(column_types=text_columns, strings_can_be_null=False),
+    )
+    if data.column_names != expected:
+        raise ValueError(f"{path}: columns {data.column_names} differ from the documented {expected} of table {key!r}")
+    out = Columns()
+    for name, col in zip(data.column_names, data.columns):
+        if pa.types.is_null(col.type):
+            out[name] = np.full(len(col), np.nan)
+        elif pa.types.is_string(col.type) or pa.types.is_large_string(col.type):
+            out[name] = np.asarray(col.to_pylist(), dtype=object)
+        else:
+            out[name] = col.to_numpy()
+    return out
+
+
+def read_frame(path: str | os.PathLike, key: str):
+    """:func:`read_table` as a pandas DataFrame."""
+    return read_table(path, key).to_pandas()
+
+
+#: Columns read as text whatever they hold (names, units, kinds, reasons).
+_TEXT_COLUMNS = {"quantity", "unit", "name", "kind", "item", "case", "reason", "two_step_vs_elastic", "vbm_unit_of_study"}

@@ -32,6 +32,7 @@ References
 from __future__ import annotations
 
 import logging
+import math
 
 import numpy as np
 import pandas as pd
@@ -41,6 +42,33 @@ from twostep import io
 from twostep.strip import loads_at_cuts
 
 log = logging.getLogger(__name__)
+
+
+def damping_ratio(log_decrement: float) -> float:
+    """Viscous damping ratio of a mode from its logarithmic decrement.
+
+    Parameters
+    ----------
+    log_decrement : float
+        Logarithmic decrement δ = ln(x_n / x_{n+1}) of the free decay [-].
+
+    Returns
+    -------
+    float
+        Damping ratio ζ [-].
+
+    Notes
+    -----
+    For q̈ + 2ζωq̇ + ω²q = 0 the ratio of successive peaks is exp(2πζ/√(1 − ζ²)), so
+
+    .. math:: \\zeta = \\frac{\\delta}{\\sqrt{4\\pi^2 + \\delta^2}}
+
+    δ = 0.051 (the value of the 1999 study) gives ζ = 0.008117.
+    """
+    delta = float(log_decrement)
+    if not np.isfinite(delta) or delta < 0.0:
+        raise ValueError(f"'whipping.log_decrement' = {log_decrement!r}: expected a finite value >= 0")
+    return delta / math.sqrt(4.0 * math.pi**2 + delta**2)
 
 
 def modal_forces(load_n_m: np.ndarray, shapes: np.ndarray, width_m: np.ndarray) -> np.ndarray:

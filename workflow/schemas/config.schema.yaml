@@ -125,3 +125,15 @@ properties:
       n_elastic_modes: {type: integer, minimum: 1, maximum: 20, default: 5, description: "Elastic modes in the modal superposition (at most modes.n_elastic_modes); 5 puts the VBM within 2 % of 7 [-]"}
       initial_state: {enum: [periodic, rest], default: periodic, description: "periodic: the steady state under slams repeating every encounter period, which a long run settles to; rest: every mode at rest at t = 0"}
       rigid_modes: {type: boolean, default: true, description: "Include the rigid heave and pitch modes: the inertia relief of the slam force"}
+  output:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      strip_histories: {type: boolean, default: false, description: "Also write the every-strip time histories: relative_motion.csv.gz (linear), whipping_modes.csv.gz and whipping_sections.csv.gz over the whole record (whipping); off, they hold about 300 MB for the nine default cases, and the slamming stage builds the relative motions from response.csv"}
+  jobs:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      cases_per_batch: {type: integer, minimum: 1, maximum: 10000, default: 5, description: "Wave cases a per-case stage runs in one job: a job's start-up (about 0.5 s) is paid once per batch, every case keeps its own files; 5 splits the nine default cases into two jobs for -j2, and a cluster sweep wants larger batches [-]"}

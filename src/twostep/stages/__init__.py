@@ -1,0 +1,305 @@
+"""The stage layer: what every stage reads and writes, and how it runs with or without Snakemake.
+
+A stage is one module of this package (``twostep.stages.slamming``) that reads its input tables,
+calls the pure physics functions of ``twostep`` and writes its output tables. :data:`STAGES` states
+for each stage its input and output tables (keys of :data:`twostep.tables.TABLES`), the config keys
+it reads, the input files named in the config and the physics modules it runs on. The Snakemake
+rules, the tests and the command line take their paths and parameters from here, so that a rule's
+``params:`` are exactly the keys its stage reads (and nothing reruns for a key it never reads) and
+its code inputs are exactly the modules it imports.
+
+Every stage runs without Snakemake::
+
+    python -m twostep.stages.slamming --config config.yaml --cases wl1.00_h20
+    python -m twostep.stages.hull --config config.yaml
+
+or from Python with :func:`run_stage`. This module imports nothing heavy: the Snakefile imports it
+when it is parsed.
+"""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import json
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Mapping
+
+from twostep.tables import TABLES
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One stage of the workflow.
+
+    Attributes
+    ----------
+    name : str
+        Stage (and module) name.
+    inputs, outputs : tuple of str
+        Table keys read and written. A table whose path holds ``{case}`` is read or written for
+        every case of the job: the cases of its batch for a per-case stage, all cases otherwise.
+    keys : tuple of str
+        Config keys read, ``section.key``, or ``section`` for every key of a section.
+    per_case : bool
+        Whether the stage runs per wave case (in batches of ``jobs.cases_per_batch`` cases).
+    code : tuple of str
+        The twostep modules the stage runs on, besides its own module.
+    files : tuple of str
+        Config keys naming input files the stage reads (``ship.offsets_csv``); null keys name none.
+    """
+
+    name: str
+    inputs: tuple[str, ...]
+    outputs: tuple[str, ...]
+    keys: tuple[str, ...]
+    per_case: bool = False
+    code: tuple[str, ...] = ()
+    files: tuple[str, ...] = ()
+
+    @property
+    def module(self) -> str:
+        return f"twostep.stages.{self.name}"
+
+
+_COMMON = ("twostep", "twostep.io", "twostep.tables", "twostep.config", "twostep.log", "twostep.stages")
+
+STAGES: dict[str, Stage] = {
+    s.name: s
+    for s in [
+        Stage(
+            "hull",
+            inputs=(),
+            outputs=("sections", "contours", "hydrostatics", "mass", "stiffness"),
+            keys=("ship", "hull"),
+            code=("twostep.hull", "twostep.offsets"),
+            files=("ship.offsets_csv", "hull.mass_csv", "hull.stiffness_csv"),
+        ),
+        Stage(
+            "hydro",
+            inputs=("sections", "contours"),
+            outputs=("sectional_coefficients", "impact_added_mass"),
+            keys=("hydro", "ship.draught_m", "ship.depth_m", "ship.water_density_kg_m3"),
+            code=("twostep.mapping", "twostep.multipole", "twostep.impact"),
+        ),
+        Stage(
+            "transfer_functions",
+            inputs=("sections", "mass", "hydrostatics", "sectional_coefficients"),
+            outputs=("transfer_functions",),
+            keys=(
+                "linear.formulation",
+                "linear.smith_correction",
+                "linear.wavelength_over_length_min",
+                "linear.wavelength_over_length_max",
+                "linear.n_wavelengths",
+                "ship.length_m",
+                "ship.water_density_kg_m3",
+                "ship.pitch_gyradius_over_length",
+                "speed.froude_number",
+                "waves.wavelength_over_length",
+            ),
+            code=("twostep.strip", "twostep.strips", "twostep.waves"),
+        ),
+        Stage(
+            "modes",
+            inputs=("sections", "mass", "stiffness", "impact_added_mass"),
+            outputs=("mode_frequencies", "mode_shapes", "wet_mass"),
+            keys=("modes", "ship.depth_m"),
+            code=("twostep.beam", "twostep.strips"),
+        ),
+        Stage(
+            "linear",
+            inputs=("transfer_functions", "sections"),
+            outputs=("linear", "summary_linear", "case", "response", "relative_motion"),
+            keys=("linear.time_step_s", "linear.n_periods", "ship.length_m", "speed.froude_number", "output.strip_histories"),
+            per_case=True,
+            code=("twostep.response", "twostep.waves", "twostep.quantities"),
+        ),
+        Stage(
+            "slamming",
+            inputs=("case", "response", "sections", "contours", "impact_added_mass"),
+            outputs=("slam_events", "slam_loads"),
+            keys=("slamming", "ship.length_m", "ship.water_density_kg_m3"),
+            per_case=True,
+            code=("twostep.slamming", "twostep.response", "twostep.strips"),
+        ),
+        Stage(
+            "whipping",
+            inputs=("case", "slam_loads", "sections", "mode_frequencies", "mode_shapes", "wet_mass"),
+            outputs=("whipping", "whipping_sections", "whipping_modes"),
+            keys=("whipping", "ship.length_m", "output.strip_histories"),
+            per_case=True,
+            code=("twostep.whipping", "twostep.strips", "twostep.quantities"),
+        ),
+        Stage(
+            "superpose",
+            inputs=("case", "response", "linear", "summary_linear", "whipping", "whipping_sections"),
+            outputs=("total", "summary", "envelope"),
+            keys=(),
+            per_case=True,
+            code=("twostep.superpose", "twostep.quantities"),
+        ),
+        Stage(
+            "benchmark",
+            inputs=("summary",),
+            outputs=("table3", "vbm_unit"),
+            keys=("waves",),
+            code=("twostep.benchmark", "twostep.quantities"),
+        ),
+    ]
+}
+
+
+# --------------------------------------------------------------------------- parameters
+def _get(config: Mapping, key: str):
+    node = config
+    for part in key.split("."):
+        node = node[part]
+    return node
+
+
+def stage_params(config: Mapping, name: str) -> dict:
+    """The config keys stage ``name`` reads, as a nested dict ``{section: {key: value}}``.
+
+    Only these reach the stage, so a stage can neither read nor rerun for any other key.
+    """
+    out: dict = {}
+    for key in STAGES[name].keys:
+        section, _, leaf = key.partition(".")
+        if leaf:
+            out.setdefault(section, {})[leaf] = _get(config, key)
+        else:
+            out[section] = dict(config[section])
+    return out
+
+
+def params_json(config: Mapping, name: str) -> str:
+    """:func:`stage_params` as canonical JSON (sorted keys): the rule's params, compared for reruns."""
+    return json.dumps(stage_params(config, name), sort_keys=True)
+
+
+def input_files(config: Mapping, name: str) -> list[str]:
+    """The files named in the config that stage ``name`` reads (the embedded S175 offsets if none)."""
+    from twostep.config import offsets_file
+
+    out = []
+    for key in STAGES[name].files:
+        path = offsets_file(config) if key == "ship.offsets_csv" else _get(config, key)
+        if path is not None:
+            out.append(str(path))
+    return out
+
+
+def code_files(name: str) -> list[str]:
+    """Source files of stage ``name``: its module, the physics it runs on and the shared modules."""
+    modules = (STAGES[name].module, *STAGES[name].code, *_COMMON)
+    return sorted({importlib.util.find_spec(m).origin for m in modules})
+
+
+def table_enabled(key: str, config: Mapping) -> bool:
+    """Whether table ``key`` is written under ``config`` (tables with an ``option`` need ``output.<option>``)."""
+    option = TABLES[key].option
+    return option is None or bool(config.get("output", {}).get(option, False))
+
+
+# --------------------------------------------------------------------------- paths
+@dataclass(frozen=True)
+class Paths:
+    """Where a stage finds its input tables and puts its output tables.
+
+    Every table lies at ``root / TABLES[key].path`` (``{case}`` filled in); ``inputs`` maps a table
+    key to another root to read it from.
+    """
+
+    root: Path = Path(".")
+    inputs: Mapping[str, Path] = field(default_factory=dict)
+
+    def output(self, key: str, case: str | None = None) -> Path:
+        return Path(self.root) / _relative(key, case)
+
+    def input(self, key: str, case: str | None = None) -> Path:
+        return Path(self.inputs.get(key, self.root)) / _relative(key, case)
+
+
+def _relative(key: str, case: str | None) -> str:
+    path = TABLES[key].path
+    if "{case}" in path:
+        if case is None:
+            raise ValueError(f"table {key!r} is per case: a case id is needed")
+        return path.format(case=case)
+    return path
+
+
+def stage_tables(name: str, config: Mapping, cases, which: str) -> list[str]:
+    """Relative paths of the ``inputs`` or ``outputs`` of stage ``name`` for the case ids ``cases``."""
+    out = []
+    for key in getattr(STAGES[name], which):
+        if not table_enabled(key, config):
+            continue
+        if "{case}" in TABLES[key].path:
+            out.extend(_relative(key, c) for c in cases)
+        else:
+            out.append(_relative(key, None))
+    return out
+
+
+# --------------------------------------------------------------------------- running
+def run_stage(
+    name: str,
+    params: Mapping,
+    paths: Paths,
+    cases: Mapping[str, Mapping] | None = None,
+    *,
+    log_dir: str | Path | None = None,
+) -> None:
+    """Run stage ``name`` with ``params`` (:func:`stage_params`) on ``cases`` (id -> case parameters).
+
+    A per-case stage runs ``run_case`` for every case, logging each to ``log_dir/<case>.log``; the
+    other stages run ``run`` once, logging to ``log_dir/<name>.log``.
+    """
+    from twostep.log import setup_logging
+
+    module = importlib.import_module(STAGES[name].module)
+    logs = Path(log_dir) if log_dir is not None else None
+    if STAGES[name].per_case:
+        for case_id, case in (cases or {}).items():
+            setup_logging(logs / f"{case_id}.log" if logs else None)
+            logging.getLogger(STAGES[name].module).info("stage %s, case %s", name, case_id)
+            module.run_case(params, paths, case_id, case)
+    else:
+        setup_logging(logs / f"{name}.log" if logs else None)
+        module.run(params, paths, dict(cases or {}))
+
+
+def main(name: str, argv: list[str] | None = None) -> int:
+    """Command line of stage ``name`` (``python -m twostep.stages.<name>``)."""
+    import argparse
+
+    ap = argparse.ArgumentParser(prog=f"python -m twostep.stages.{name}", description=f"Run the {name} stage of twostep.")
+    src = ap.add_mutually_exclusive_group(required=True)
+    src.add_argument("--config", help="config.yaml of the run (validated, defaults filled in)")
+    src.add_argument("--params", help="the stage's parameters as JSON (what the Snakemake rule passes)")
+    ap.add_argument("--cases", nargs="*", default=None, help="case ids (default: every case of the config)")
+    ap.add_argument("--cases-json", default=None, help="case id -> case parameters, as JSON")
+    ap.add_argument("--root", default=".", help="working directory holding results/ (default: .)")
+    ap.add_argument("--log-dir", default=None, help="folder of the log files (default: the console only)")
+    args = ap.parse_args(argv)
+    if args.config:
+        from twostep.config import cases as config_cases
+        from twostep.config import load_config
+
+        config = load_config(args.config)
+        params = stage_params(config, name)
+        all_cases = config_cases(config)
+    else:
+        params = json.loads(args.params)
+        all_cases = json.loads(args.cases_json) if args.cases_json else {}
+    if args.cases is not None:
+        unknown = [c for c in args.cases if c not in all_cases]
+        if unknown:
+            ap.error(f"--cases: unknown case(s) {unknown}; expected some of {list(all_cases)}")
+        all_cases = {c: all_cases[c] for c in args.cases}
+    run_stage(name, params, Paths(Path(args.root)), all_cases, log_dir=args.log_dir)
+    return 0

@@ -1,0 +1,480 @@
+"""The documented tables of the workflow: path, meaning and columns (with their units), defined once.
+
+Every table a stage writes or reads is registered here; :mod:`twostep.io` checks every table
+against its entry when it is written and when it is read, and the README's tables of output
+columns are generated from :data:`TABLES` (``tests/test_docs.py`` fails when they disagree).
+
+A path ending in ``.csv.gz`` is a gzip-compressed CSV (``pandas.read_csv`` and
+``pyarrow.csv.read_csv`` read it as it is): the long every-strip time histories. ``digits`` is the
+number of significant digits written for the floating-point columns of the time histories
+(relative rounding below 5e-11); the other tables are written at full precision (they read back bit
+for bit). ``option`` names the ``output`` config key without which the table is not written.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Table:
+    """One table: its path below the working directory, its meaning and its columns.
+
+    ``columns`` maps each column name to its meaning; the unit is part of the name
+    (``x_m``, ``a33_kg_m``) and repeated in brackets in the meaning.
+    """
+
+    path: str
+    description: str
+    columns: dict[str, str]
+    #: columns that may be empty (a value the reference does not give); all others must be finite
+    optional: frozenset = frozenset()
+    #: significant digits of the floating-point columns, None for full precision
+    digits: int | None = None
+    #: the ``output`` config key that switches the table on, None if it is always written
+    option: str | None = None
+
+
+TABLES: dict[str, Table] = {}
+
+#: Significant digits of the time-history tables.
+HISTORY_DIGITS = 10
+
+
+def _table(key: str, path: str, description: str, columns: dict[str, str], optional=(), digits=None, option=None) -> Table:
+    TABLES[key] = Table(path, description, columns, frozenset(optional), digits, option)
+    return TABLES[key]
+
+
+# --------------------------------------------------------------------------- hull stage
+_table(
+    "sections",
+    "results/hull/sections.csv",
+    "One row per strip: the strip's position and its section at the design draught.",
+    {
+        "strip": "Strip number, 0 at the aft end [-]",
+        "x_m": "Longitudinal position of the strip centre from the AP, positive forward [m]",
+        "x_aft_m": "Aft boundary of the strip [m]",
+        "x_fore_m": "Forward boundary of the strip [m]",
+        "keel_z_m": "Height of the section's lowest point above the baseline [m]",
+        "breadth_m": "Waterline breadth at the design draught [m]",
+        "draught_m": "Local draught: design draught minus keel height, 0 if the keel is above the waterline [m]",
+        "area_m2": "Submerged section area at the design draught [m^2]",
+        "deck_breadth_m": "Breadth at the deck after the flare extension [m]",
+    },
+)
+_table(
+    "contours",
+    "results/hull/contours.csv",
+    "The section contour of every strip, from its keel up to the deck (half-breadth against "
+    "height), for the conformal mapping and the impact added mass.",
+    {
+        "strip": "Strip number [-]",
+        "x_m": "Longitudinal position of the strip centre from the AP [m]",
+        "z_m": "Height above the baseline, increasing within a strip [m]",
+        "half_breadth_m": "Half-breadth of the section at that height [m]",
+        "extended": "1 where the point lies above the given offsets (flare extension rule), else 0 [-]",
+    },
+)
+_table(
+    "hydrostatics",
+    "results/hull/hydrostatics.csv",
+    "Hydrostatics of the strip model at the design draught (long format).",
+    {
+        "quantity": "Name of the quantity",
+        "value": "Its value",
+        "unit": "Its unit",
+    },
+)
+_table(
+    "mass",
+    "results/hull/mass.csv",
+    "Mass distribution of the hull girder, one row per strip.",
+    {
+        "strip": "Strip number [-]",
+        "x_m": "Longitudinal position of the strip centre from the AP [m]",
+        "mass_kg_m": "Structural and cargo mass per unit length [kg/m]",
+    },
+)
+_table(
+    "stiffness",
+    "results/hull/stiffness.csv",
+    "Hull-girder stiffness distribution, one row per strip.",
+    {
+        "strip": "Strip number [-]",
+        "x_m": "Longitudinal position of the strip centre from the AP [m]",
+        "ei_nm2": "Vertical bending stiffness E I [N m^2]",
+        "shear_area_m2": "Effective vertical shear area (kappa A) [m^2]",
+        "shear_modulus_pa": "Shear modulus G [Pa]",
+    },
+)
+
+# --------------------------------------------------------------------------- hydro stage
+# (tables of the hydro stage: sectional_coefficients, impact_added_mass)
+_table(
+    "sectional_coefficients",
+    "results/hydro/sectional_coefficients.csv",
+    "Heave added mass, damping and radiated-wave amplitude ratio of every strip over the frequency "
+    "grid (Ursell-Tasai multipole method on the conformally mapped section, deep water); long "
+    "format, one row per strip and frequency.",
+    {
+        "strip": "Strip number [-]",
+        "x_m": "Longitudinal position of the strip centre from the AP [m]",
+        "omega_rad_s": "Frequency of oscillation [rad/s]",
+        "a33_kg_m": "Heave added mass per unit length [kg/m]",
+        "b33_kg_m_s": "Heave damping per unit length [kg/(m s)]",
+        "amplitude_ratio": "Radiated wave amplitude over heave amplitude [-]",
+    },
+)
+_table(
+    "impact_added_mass",
+    "results/hydro/impact_added_mass.csv",
+    "Infinite-frequency heave added mass of the part of every strip's section below an immersion "
+    "d (free surface phi = 0 at that level), from the keel up to the deck, and its derivative, for "
+    "momentum slamming.",
+    {
+        "strip": "Strip number [-]",
+        "x_m": "Longitudinal position of the strip centre from the AP [m]",
+        "draught_m": "Immersion d, measured from the strip's keel [m]",
+        "breadth_m": "Waterline breadth of the section at that immersion [m]",
+        "m_inf_kg_m": "Infinite-frequency added mass per unit length of the part below d [kg/m]",
+        "dm_inf_dd_kg_m2": "Derivative of m_inf with respect to the immersion d [kg/m^2]",
+    },
+)
+
+# --------------------------------------------------------------------------- linear stage
+# (tables of the transfer_functions and linear stages)
+_table(
+    "transfer_functions",
+    "results/linear/transfer_functions.csv",
+    "Linear strip-theory transfer functions in regular head waves at the configured speed (long "
+    "format): per wavelength, quantity and position, the amplitude per unit wave amplitude and the "
+    "phase. A quantity Q follows Q(t) = amplitude A cos(omega_e t + phase) in the wave "
+    "zeta(x, t) = A cos(omega_e t + k x), i.e. the phase is referred to the wave crest at the AP. "
+    "Heave up, pitch bow-down, relative motion r = s - zeta (positive when the hull rises "
+    "relative to the water), bending moment hogging positive, shear force = net upward load on "
+    "the part of the hull forward of the cut. Still-water loads excluded.",
+    {
+        "wavelength_over_length": "Wavelength over Lpp [-]; the grid plus every case wavelength exactly",
+        "wavelength_m": "Wavelength [m]",
+        "omega_rad_s": "Wave frequency [rad/s]",
+        "encounter_omega_rad_s": "Encounter frequency omega + k U [rad/s]",
+        "quantity": "heave (at the CG), pitch, relative_motion (FP, AP, every strip centre), "
+        "vertical_acceleration (AP, SS5, FP), shear_force and bending_moment (every strip boundary, "
+        "SS2, SS5, SS7.5)",
+        "x_m": "Position of the quantity from the AP [m] (the CG for heave and pitch)",
+        "amplitude": "Amplitude per unit wave amplitude, in the unit of the unit column",
+        "unit": "Unit of amplitude: m/m, rad/m, m/s^2/m, N/m or N m/m",
+        "phase_deg": "Phase lead over the wave crest at the AP [deg], in (-180, 180]",
+    },
+)
+_table(
+    "linear",
+    "results/cases/{case}/linear.csv",
+    "Regular-wave time histories of the linear step over linear.n_periods encounter periods, "
+    "t = 0 where pitch crosses zero bow-up (pitch is positive bow-down, so pitch decreases "
+    "through zero there). Heave up, relative motion r = s - zeta (positive when the hull rises "
+    "relative to the water), VBM hogging positive, still-water moment excluded.",
+    {
+        "t_s": "Time [s]",
+        "wave_fp_m": "Incident-wave elevation at the FP [m]",
+        "wave_ss5_m": "Incident-wave elevation amidships (SS5) [m]",
+        "wave_ap_m": "Incident-wave elevation at the AP [m]",
+        "heave_m": "Heave of the CG, up [m]",
+        "pitch_deg": "Pitch, bow-down positive [deg]",
+        "relative_motion_fp_m": "Relative motion at the FP, hull up relative to the water [m]",
+        "relative_motion_ap_m": "Relative motion at the AP [m]",
+        "acceleration_fp_m_s2": "Vertical acceleration at the FP, up [m/s^2]",
+        "acceleration_ss5_m_s2": "Vertical acceleration amidships [m/s^2]",
+        "acceleration_ap_m_s2": "Vertical acceleration at the AP [m/s^2]",
+        "vbm_ss2_knm": "Wave-frequency vertical bending moment at SS2 (0.2 L), hogging + [kN m]",
+        "vbm_ss5_knm": "Wave-frequency vertical bending moment at SS5 (0.5 L) [kN m]",
+        "vbm_ss75_knm": "Wave-frequency vertical bending moment at SS7.5 (0.75 L) [kN m]",
+    },
+    digits=HISTORY_DIGITS,
+)
+_table(
+    "case",
+    "results/cases/{case}/case.csv",
+    "The wave case and its time axis (long format): wave, encounter frequency and period, the "
+    "phase origin theta0 of the time histories and their time step and length. A complex "
+    "amplitude Q of response.csv gives the history Q(t) = Re[Q A exp(i (omega_e t + theta0))] "
+    "at t = k time_step_s, k = 0 .. n_samples - 1.",
+    {
+        "quantity": "wavelength_m, wave_height_m, wave_amplitude_m, wave_number_rad_m, omega_rad_s, "
+        "encounter_omega_rad_s, encounter_period_s, phase_origin_rad, time_step_s, n_samples",
+        "value": "Its value",
+        "unit": "Its unit",
+    },
+)
+_table(
+    "response",
+    "results/cases/{case}/response.csv",
+    "Complex amplitudes per unit wave amplitude of the linear response of the case at the "
+    "positions step 2 needs (long format): relative motion r and relative velocity Dr/Dt at "
+    "every strip centre with x_m >= 0.5 L (the forebody range of the slamming stage), and the "
+    "bending moment at every strip boundary. Phases are referred to the wave crest at the AP, as "
+    "in transfer_functions.csv; with case.csv they give the histories of linear.csv.",
+    {
+        "quantity": "relative_motion, relative_velocity or bending_moment",
+        "strip": "Strip number of a strip-centre quantity, -1 at a cut [-]",
+        "x_m": "Position from the AP [m]",
+        "real": "Real part per unit wave amplitude, in the unit of the unit column",
+        "imag": "Imaginary part per unit wave amplitude",
+        "unit": "m/m, m/s/m or N m/m",
+    },
+)
+_table(
+    "relative_motion",
+    "results/cases/{case}/relative_motion.csv.gz",
+    "Relative motion and relative velocity of every strip with x_m >= 0.5 L (the forebody range "
+    "of the slamming stage), on the time axis of linear.csv (long format; written with "
+    "output.strip_histories, the slamming stage builds the same histories from response.csv).",
+    {
+        "t_s": "Time [s], as in linear.csv",
+        "strip": "Strip number [-]",
+        "x_m": "Strip centre from the AP [m]",
+        "relative_motion_m": "Relative motion r = s - zeta, positive when the hull rises relative to the water [m]",
+        "relative_velocity_m_s": "Substantial derivative Dr/Dt = dr/dt - U dr/dx (rate seen by the water "
+        "passing the section); negative while the section enters the water [m/s]",
+    },
+    digits=HISTORY_DIGITS,
+    option="strip_histories",
+)
+_table(
+    "summary_linear",
+    "results/cases/{case}/summary_linear.csv",
+    "The Table 3 items of Watanabe & Guedes Soares (1999) as double amplitudes (maximum minus "
+    "minimum over an encounter period) of the linear response; the superpose stage adds the "
+    "two-step values in summary.csv.",
+    {
+        "item": "PITCH, RwFP, RwAP, VaFP, VaAP, VBM7.5, VBM5, VBM2",
+        "linear": "Double amplitude of the linear (step 1) response, in the unit of the unit column",
+        "unit": "deg, m, m/s^2 or kN m",
+    },
+)
+
+# --------------------------------------------------------------------------- modes stage
+# (tables of the modes stage: mode_frequencies, mode_shapes)
+_table(
+    "mode_frequencies",
+    "results/modes/frequencies.csv",
+    "Vertical modes of the hull girder (free-free beam): the rigid heave and pitch modes, then "
+    "the 2-node, 3-node, ... elastic modes. Every mode is scaled to a unit upward deflection at "
+    "the forward end of the hull (FP): the modal coordinate is the bow deflection [m].",
+    {
+        "mode": "Mode number: 0 heave, 1 pitch, 2 the 2-node mode, 3 the 3-node mode, ... [-]",
+        "name": "Mode name: heave, pitch, 2-node, 3-node, ...",
+        "dry_hz": "Natural frequency in vacuo (structural mass only), 0 for the rigid modes [Hz]",
+        "wet_hz": "Natural frequency with the infinite-frequency added mass, 0 for the rigid modes [Hz]",
+        "generalised_mass_kg": "Generalised mass of the wet mode, u^T M u with unit bow deflection [kg]",
+        "generalised_stiffness_n_m": "Generalised stiffness of the wet mode, u^T K u = (2 pi wet_hz)^2 "
+        "generalised_mass_kg, 0 for the rigid modes [N/m]",
+    },
+)
+_table(
+    "wet_mass",
+    "results/modes/wet_mass.csv",
+    "Mass per unit length of the wet hull girder, one row per strip: the structural mass and the "
+    "infinite-frequency added mass at the still waterline times modes.added_mass_factor. The wet "
+    "modes are computed with it, and the whipping force summation takes the inertia of this mass.",
+    {
+        "strip": "Strip number [-]",
+        "x_m": "Longitudinal position of the strip centre from the AP [m]",
+        "mass_kg_m": "Structural and cargo mass per unit length [kg/m]",
+        "added_mass_kg_m": "Infinite-frequency heave added mass at the still waterline, times modes.added_mass_factor [kg/m]",
+        "wet_mass_kg_m": "mass_kg_m + added_mass_kg_m [kg/m]",
+    },
+)
+_table(
+    "mode_shapes",
+    "results/modes/shapes.csv",
+    "Wet mode shapes at the FE nodes per unit modal coordinate (unit upward bow deflection). "
+    "Deflection positive up; rotation positive bow-side up (w' without shear); bending moment "
+    "hogging positive, M = -EI psi'; shear force V = dM/dx = kappa G A (w' - psi), the upward "
+    "force of the hull forward of x on the hull aft of x. Rigid modes: zero moment and shear.",
+    {
+        "x_m": "FE node position from the AP, positive forward [m]",
+        "mode": "Mode number, as in frequencies.csv [-]",
+        "deflection_m": "Vertical deflection, positive up, per unit modal coordinate [m]",
+        "rotation_rad": "Rotation of the cross-section psi, positive bow-side up, per unit modal coordinate [rad]",
+        "bending_moment_nm": "Vertical bending moment, hogging positive, per unit modal coordinate [N m]",
+        "shear_force_n": "Vertical shear force V = dM/dx, per unit modal coordinate [N]",
+    },
+)
+
+# --------------------------------------------------------------------------- whipping stage
+_table(
+    "whipping",
+    "results/cases/{case}/whipping.csv",
+    "Whipping (slam-induced) vertical bending moment and shear force at SS2, SS5 and SS7.5 by "
+    "modal superposition and force summation, on the time axis of linear.csv. Hogging positive; "
+    "shear = net upward load on the hull forward of the cut.",
+    {
+        "t_s": "Time [s], as in linear.csv",
+        "vbm_ss2_knm": "Whipping VBM at SS2 (0.2 L) [kN m]",
+        "vbm_ss5_knm": "Whipping VBM at SS5 (0.5 L) [kN m]",
+        "vbm_ss75_knm": "Whipping VBM at SS7.5 (0.75 L) [kN m]",
+        "shear_ss2_kn": "Whipping shear force at SS2 [kN]",
+        "shear_ss5_kn": "Whipping shear force at SS5 [kN]",
+        "shear_ss75_kn": "Whipping shear force at SS7.5 [kN]",
+        "acceleration_ap_m_s2": "Vertical acceleration of the whipping modes (elastic and rigid) at the AP, up [m/s^2]",
+        "acceleration_fp_m_s2": "Vertical acceleration of the whipping modes at the FP, up [m/s^2]",
+    },
+    digits=HISTORY_DIGITS,
+)
+_table(
+    "whipping_modes",
+    "results/cases/{case}/whipping_modes.csv.gz",
+    "Modal coordinates of the whipping response (long format; written with "
+    "output.strip_histories); modes as in results/modes/frequencies.csv, each scaled to unit "
+    "upward bow deflection.",
+    {
+        "t_s": "Time [s]",
+        "mode": "Mode number (0 heave, 1 pitch, 2 the 2-node mode, ...) [-]",
+        "coordinate_m": "Modal coordinate: the bow deflection of the mode [m]",
+        "velocity_m_s": "Its rate [m/s]",
+        "acceleration_m_s2": "Its second rate [m/s^2]",
+        "modal_force_n": "Generalised slam force on the mode [N]",
+    },
+    digits=HISTORY_DIGITS,
+    option="strip_histories",
+)
+_table(
+    "whipping_sections",
+    "results/cases/{case}/whipping_sections.csv.gz",
+    "Whipping VBM and shear at every strip boundary (long format), for the envelope: over the "
+    "last encounter period of the record (the steady cycle), over the whole record with "
+    "output.strip_histories.",
+    {
+        "t_s": "Time [s]",
+        "x_m": "Cut position from the AP [m]",
+        "vbm_knm": "Whipping VBM, hogging positive [kN m]",
+        "shear_kn": "Whipping shear force [kN]",
+    },
+    digits=HISTORY_DIGITS,
+)
+
+# --------------------------------------------------------------------------- superpose and benchmark stages
+_table(
+    "total",
+    "results/cases/{case}/total.csv",
+    "Vertical bending moment at SS2, SS5 and SS7.5: wave-frequency (step 1), whipping (step 2) "
+    "and their sum, on the time axis of linear.csv. Hogging positive.",
+    {
+        "t_s": "Time [s]",
+        "vbm_ss2_linear_knm": "Wave-frequency VBM at SS2 [kN m]",
+        "vbm_ss2_whipping_knm": "Whipping VBM at SS2 [kN m]",
+        "vbm_ss2_total_knm": "Total VBM at SS2 [kN m]",
+        "vbm_ss5_linear_knm": "Wave-frequency VBM at SS5 [kN m]",
+        "vbm_ss5_whipping_knm": "Whipping VBM at SS5 [kN m]",
+        "vbm_ss5_total_knm": "Total VBM at SS5 [kN m]",
+        "vbm_ss75_linear_knm": "Wave-frequency VBM at SS7.5 [kN m]",
+        "vbm_ss75_whipping_knm": "Whipping VBM at SS7.5 [kN m]",
+        "vbm_ss75_total_knm": "Total VBM at SS7.5 [kN m]",
+    },
+    digits=HISTORY_DIGITS,
+)
+_table(
+    "summary",
+    "results/cases/{case}/summary.csv",
+    "The Table 3 items as double amplitudes over the steady encounter cycle, linear (step 1) and "
+    "two-step (linear + whipping), and for every moment the largest hogging and the largest "
+    "sagging value separately (items VBM5_hogging, VBM5_sagging, ..., positive magnitudes). "
+    "Pitch and relative motions are those of step 1; the accelerations add the whipping modes'.",
+    {
+        "item": "PITCH, RwFP, RwAP, VaFP, VaAP, VBM7.5, VBM5, VBM2, and VBM*_hogging, VBM*_sagging",
+        "linear": "Value of the linear response [unit column]",
+        "two_step": "Value of the two-step response [unit column]",
+        "unit": "deg, m, m/s^2 or kN m",
+    },
+)
+_table(
+    "envelope",
+    "results/cases/{case}/envelope.csv",
+    "Maximum hogging and sagging VBM along the hull over the last encounter period (the steady "
+    "cycle), linear and total (as the study's Fig. 6). Both as positive magnitudes.",
+    {
+        "x_m": "Cut position from the AP (every strip boundary) [m]",
+        "hogging_linear_knm": "Largest hogging moment of the linear response [kN m]",
+        "sagging_linear_knm": "Largest sagging moment of the linear response [kN m]",
+        "hogging_total_knm": "Largest hogging moment of the total (linear + whipping) [kN m]",
+        "sagging_total_knm": "Largest sagging moment of the total [kN m]",
+    },
+)
+_STUDY = {f"study_{p}": f"Study's program {p}: double amplitude, VBM converted to kN m [unit column]" for p in ("A", "B", "C", "D", "E", "F", "B*")}
+_table(
+    "table3",
+    "results/benchmark/table3.csv",
+    "Our values beside Table 3 of Watanabe & Guedes Soares (1999), for every configured case that "
+    "the study has and every item: double amplitudes. A-E elastic-hull codes, F and B* rigid, "
+    "Linear the study's linear strip method. Empty where the paper gives no value.",
+    {
+        "case": "Case id",
+        "wavelength_over_length": "lambda/L [-]",
+        "wavelength_over_height": "lambda/H [-]",
+        "item": "PITCH, RwFP, RwAP, VaFP, VaAP, VBM7.5, VBM5, VBM2",
+        "unit": "deg, m, m/s^2 or kN m",
+        "ours_linear": "Our linear (step 1) double amplitude [unit]",
+        "ours_two_step": "Our two-step (linear + whipping) double amplitude [unit]",
+        **_STUDY,
+        "study_Linear": "The study's linear strip method [unit]",
+        "ratio_linear": "ours_linear / study_Linear [-]",
+        "elastic_min": "Smallest of the elastic-hull programs A-E [unit]",
+        "elastic_max": "Largest of the elastic-hull programs A-E [unit]",
+        "two_step_vs_elastic": "below, within or above the A-E scatter: where ours_two_step falls",
+        "vbm_unit_of_study": "For VBM rows: the unit the study's printed numbers were found to be in",
+    },
+    optional=[*_STUDY, "study_Linear", "ratio_linear", "elastic_min", "elastic_max"],
+)
+_table(
+    "vbm_unit",
+    "results/benchmark/vbm_unit.csv",
+    "Which unit the study's printed VBM values are in, inferred from our linear VBM.",
+    {
+        "unit": "kN m or tf m",
+        "knm_per_printed_unit": "Factor applied to the study's VBM values [kN m per printed unit]",
+        "reason": "How it was decided",
+    },
+)
+
+# --------------------------------------------------------------------------- slamming stage
+_table(
+    "slam_events",
+    "results/cases/{case}/slam_events.csv",
+    "Slam events of the forebody strips (x >= slamming.forebody_from_x_over_l L), in time order. "
+    "Immersion d = T(x) - r (keel below the water surface), immersion rate -Dr/Dt. A bottom slam: "
+    "the emerged keel re-enters faster than the threshold; a momentum impact: every entry phase "
+    "(immersion rate > 0) with the section in the water. Forces per unit length, upward.",
+    {
+        "event": "Event number, in time order [-]",
+        "strip": "Strip number [-]",
+        "x_m": "Strip centre from the AP [m]",
+        "kind": "bottom or momentum",
+        "t_s": "Event instant: keel re-entry (bottom) or peak of the momentum force (momentum) [s]",
+        "t_start_s": "Start of the force pulse [s]",
+        "t_end_s": "End of the force pulse [s]",
+        "entry_velocity_m_s": "Immersion rate at t_s: the re-entry velocity (bottom), the rate at the peak force (momentum) [m/s]",
+        "peak_force_kn_m": "Peak force of the pulse per unit length [kN/m]",
+        "impulse_kn_s_m": "Time integral of the force over the pulse per unit length [kN s/m]",
+        "time_above_deck_s": "Time the water stood above the deck of the strip (d above the deck immersion) "
+        "from the start of this entry phase to the start of the next; green water, outside the method [s]",
+        "complete": "1 if the entry phase lies wholly inside the time history, 0 if cut by its start or end [-]",
+    },
+)
+_table(
+    "slam_loads",
+    "results/cases/{case}/slam_loads.csv.gz",
+    "Impact force per unit length on every forebody strip on the time axis of linear.csv "
+    "(long format), upward positive, zero while the section leaves the water. The two columns add "
+    "up to the total impact load: during the bottom phase of a bottom slam the bottom model "
+    "replaces the momentum force.",
+    {
+        "t_s": "Time [s], as in linear.csv",
+        "strip": "Strip number [-]",
+        "x_m": "Strip centre from the AP [m]",
+        "f_bottom_kn_m": "Bottom-slamming force (slamming.bottom_model) [kN/m]",
+        "f_momentum_kn_m": "Momentum-slamming force (dm_inf/dd)(dd/dt)^2 during entry [kN/m]",
+    },
+    digits=HISTORY_DIGITS,
+)
