@@ -1,12 +1,16 @@
 # twostep: wave loads of a ship in regular head waves in two steps (IST2 style).
-# Stage rules are in workflow/rules, the physics in the Python package twostep.
+# The rules are made from the stage registry twostep.stages (every stage's tables, config keys
+# and code); the physics is in the Python package twostep. Nothing heavy is imported here.
 
 from twostep.config import check_config, offsets_file
-from twostep.hull import read_offsets
+from twostep.offsets import read_offsets
+
 
 configfile: "config.yaml"
 
+
 report: "workflow/report/workflow.rst"
+
 
 # Stop before any job, with a message naming the key (or the hull station and line),
 # the value and what was expected.
@@ -15,16 +19,15 @@ read_offsets(offsets_file(config), draught_m=config["ship"]["draught_m"])
 
 
 include: "workflow/rules/common.smk"
-include: "workflow/rules/hull.smk"
-include: "workflow/rules/hydro.smk"
-include: "workflow/rules/linear.smk"
-include: "workflow/rules/modes.smk"
-include: "workflow/rules/slamming.smk"
-include: "workflow/rules/whipping.smk"
-include: "workflow/rules/benchmark.smk"
+include: "workflow/rules/stages.smk"
+
+
+localrules:
+    all,
 
 
 rule all:
     default_target: True
     input:
-        ALL_TARGETS,
+        [stage_tables(n, config, CASES, "outputs") for n in STAGES],
+        [figure_paths(n, CASES) for n in PLOTS],

@@ -70,3 +70,9 @@ whipping:
   n_elastic_modes: 5
   initial_state: periodic        # periodic | rest
   rigid_modes: true
+
+output:
+  strip_histories: false         # also write the every-strip time histories (about 300 MB here)
+
+jobs:
+  cases_per_batch: 5             # wave cases per job of a per-case stage: two jobs for -j2

@@ -18,11 +18,15 @@ import argparse
 import logging
 import time
 
-from twostep import hull, sections
-from twostep.config import embedded_offsets
+from twostep import hull
+from twostep.config import embedded_offsets, schema_defaults
+from twostep.mapping import map_section
+from twostep.multipole import heave_coefficients
+from twostep.offsets import read_offsets
+from twostep.stages.hydro import frequency_grid, impact_table, sectional_coefficients, strip_contours
 
-DEFAULTS = {"mapping_terms": 4, "omega_min_rad_s": 0.05, "omega_max_rad_s": 4.0, "n_omega": 120, "n_impact_draughts": 80}
-SHIP = {"draught_m": 9.5, "depth_m": 15.4, "breadth_m": 25.4, "water_density_kg_m3": 1025.0}
+DEFAULTS = schema_defaults("hydro")
+SHIP = schema_defaults("ship")
 
 
 def main(argv=None) -> None:
@@ -31,15 +35,13 @@ def main(argv=None) -> None:
     parser.add_argument("--n-strips", type=int, default=40)
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.ERROR)
-    stations = hull.read_offsets(embedded_offsets(), draught_m=SHIP["draught_m"])
-    model = hull.build_strips(
+    stations = read_offsets(embedded_offsets(), draught_m=SHIP["draught_m"])
+    strips, contours = hull.build_strips(
         stations, n_strips=args.n_strips, draught_m=SHIP["draught_m"], depth_m=SHIP["depth_m"],
         breadth_m=SHIP["breadth_m"],
     )
-    con = hull.contour_table(model)
-    sec = hull.section_table(model, draught_m=SHIP["draught_m"])
-    shapes = sections._strip_contours(con)
-    omega = sections.frequency_grid(DEFAULTS["omega_min_rad_s"], DEFAULTS["omega_max_rad_s"], DEFAULTS["n_omega"])
+    shapes = strip_contours(hull.contour_table(strips, contours))
+    omega = frequency_grid(DEFAULTS["omega_min_rad_s"], DEFAULTS["omega_max_rad_s"], DEFAULTS["n_omega"])
     rho = SHIP["water_density_kg_m3"]
 
     def best(fn):
@@ -51,16 +53,16 @@ def main(argv=None) -> None:
         return min(times), out
 
     t_map, maps = best(
-        lambda: [sections.map_section(*shapes[s], SHIP["draught_m"], n_terms=DEFAULTS["mapping_terms"]) for s in sorted(shapes)]
+        lambda: [map_section(*shapes[s], SHIP["draught_m"], n_terms=DEFAULTS["mapping_terms"]) for s in sorted(shapes)]
     )
-    t_coef, _ = best(lambda: [sections.heave_coefficients(m.scale_m, m.coefficients, omega, rho_kg_m3=rho) for m in maps])
+    t_coef, _ = best(lambda: [heave_coefficients(m.scale_m, m.coefficients, omega, rho_kg_m3=rho) for m in maps])
     t_table, _ = best(
-        lambda: sections.sectional_coefficients(
-            sec, con, omega_rad_s=omega, draught_m=SHIP["draught_m"], rho_kg_m3=rho, mapping_terms=DEFAULTS["mapping_terms"]
+        lambda: sectional_coefficients(
+            strips, shapes, omega_rad_s=omega, draught_m=SHIP["draught_m"], rho_kg_m3=rho, mapping_terms=DEFAULTS["mapping_terms"]
         )
     )
     t_imp, _ = best(
-        lambda: sections.impact_table(sec, con, depth_m=SHIP["depth_m"], rho_kg_m3=rho, n_draughts=DEFAULTS["n_impact_draughts"])
+        lambda: impact_table(strips, shapes, depth_m=SHIP["depth_m"], rho_kg_m3=rho, n_draughts=DEFAULTS["n_impact_draughts"])
     )
     n = len(shapes)
     print(f"S175, {n} strips, {omega.size} frequencies, {DEFAULTS['n_impact_draughts']} immersions (best of {args.repeat})")

@@ -1,7 +1,13 @@
-"""Wall time of the whole default workflow from an empty results/ folder, and of the rerun after a
-slamming parameter changes (the tuning loop). Prints the figures; run from the repository:
+"""Wall times of the default workflow (`snakemake -j2`, default config) and the size of its results,
+each printed beside a machine reference measured in the same run (these machines are shared and
+their speed varies by a factor of two). Run from the repository:
 
-    .venv/bin/python benchmarks/bench_workflow.py [--cores 2]
+    .venv/bin/python benchmarks/bench_workflow.py [--cores 2] [--repeat 1]
+
+Figures: the cold run from an empty results/ folder; the rerun after a slamming parameter changes
+(slamming, whipping, superposition and the aggregates, every case); the rerun after a whipping
+parameter changes; a dry run (`snakemake -n`) of the finished workflow; the size of results/.
+The issue's targets were set with the reference loop at 1.13 s.
 """
 
 from __future__ import annotations
@@ -27,8 +33,7 @@ def snakemake(workdir: Path, cores: int, *extra: str) -> float:
 
 
 def reference_loop_s() -> float:
-    """Seconds of a pure-Python loop of 2e7 additions: the speed of this machine at the time of the run,
-    for comparing figures taken on a shared host whose speed varies."""
+    """Seconds of a pure-Python loop of 2e7 additions: the speed of this machine at the time of the run."""
     t0 = time.perf_counter()
     s = 0
     for i in range(20_000_000):
@@ -36,22 +41,51 @@ def reference_loop_s() -> float:
     return time.perf_counter() - t0
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--cores", type=int, default=2)
-    args = ap.parse_args()
+def bump(work: Path, section: str, key: str, factor: float) -> None:
+    cfg = yaml.safe_load((work / "config.yaml").read_text())
+    cfg[section][key] *= factor
+    (work / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
+
+
+def size_mb(folder: Path) -> float:
+    return sum(p.stat().st_size for p in folder.rglob("*") if p.is_file()) / 1e6
+
+
+def measure(cores: int) -> dict[str, float]:
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         shutil.copy(REPO / "config.yaml", work / "config.yaml")
-        full = snakemake(work, args.cores)
-        cfg = yaml.safe_load((work / "config.yaml").read_text())
-        key = sorted(k for k, v in cfg["slamming"].items() if isinstance(v, float) and not isinstance(v, bool))[0]
-        cfg["slamming"][key] *= 1.05
-        (work / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
-        rerun = snakemake(work, args.cores)
-    print(f"machine reference: a pure-Python loop of 2e7 additions takes {reference_loop_s():.2f} s")
-    print(f"whole default run from an empty results/ folder, -j{args.cores}: {full:.1f} s wall")
-    print(f"rerun after slamming.{key} changed by 5 %, -j{args.cores}: {rerun:.1f} s wall")
+        out = {"ref_before": reference_loop_s()}
+        out["cold"] = snakemake(work, cores)
+        out["size"] = size_mb(work / "results")
+        out["dry"] = snakemake(work, cores, "-n")
+        bump(work, "slamming", "threshold_velocity_coefficient", 1.05)
+        out["slamming"] = snakemake(work, cores)
+        bump(work, "whipping", "log_decrement", 1.05)
+        out["whipping"] = snakemake(work, cores)
+        out["ref_after"] = reference_loop_s()
+    return out
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--cores", type=int, default=2)
+    ap.add_argument("--repeat", type=int, default=1)
+    args = ap.parse_args()
+    for k in range(args.repeat):
+        m = measure(args.cores)
+        ref = 0.5 * (m["ref_before"] + m["ref_after"])
+        scale = 1.13 / ref
+        print(f"run {k + 1}: machine reference (pure-Python loop of 2e7 additions) {m['ref_before']:.2f} s before, "
+              f"{m['ref_after']:.2f} s after; figures scaled to the issue's 1.13 s in brackets")
+        for key, label, target in (
+            ("cold", "cold run from an empty results/", 30),
+            ("slamming", "rerun after slamming.threshold_velocity_coefficient +5 %", 10),
+            ("whipping", "rerun after whipping.log_decrement +5 %", 8),
+            ("dry", "snakemake -n on the finished run", 2),
+        ):
+            print(f"  {label}, -j{args.cores}: {m[key]:.1f} s wall ({m[key] * scale:.1f} s; target <= {target} s)")
+        print(f"  size of results/: {m['size']:.1f} MB (target <= 50 MB)")
 
 
 if __name__ == "__main__":

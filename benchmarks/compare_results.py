@@ -52,7 +52,7 @@ def compare(old: Path, new: Path, tol: float) -> int:
                     worst = rel
                 if rel > tol:
                     notes.append(f"{c} {rel:.2e}")
-            elif not (u.astype(str) == v.astype(str)).all():
+            elif not ((u.isna() & v.isna()) | (u.astype(str) == v.astype(str))).all():
                 notes.append(f"{c} text differs")
         bad += bool(notes and any("only in" not in n for n in notes))
         print(f"{name}: max rel {worst:.2e}" + ("; " + "; ".join(notes) if notes else ""))

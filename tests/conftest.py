@@ -67,106 +67,64 @@ def s175_config(**sections) -> dict:
     """The default configuration, validated (defaults filled), with ``sections`` updated."""
     from twostep.config import check_config
 
-    cfg = check_config(default_config(), REPO / "workflow" / "schemas" / "config.schema.yaml")
+    cfg = check_config(default_config())
     for name, values in sections.items():
         cfg[name].update(values)
     return cfg
 
 
 class Pipeline:
-    """The workflow's stages called as functions (no Snakemake), files under ``root`` as the rules lay them out.
-
-    Each method runs one stage; ``path(key, case)`` is where a table lands. Fast enough for
-    module-scoped test fixtures that need real S175 results.
+    """The workflow's stages run through the stage layer (``twostep.stages.run_stage``), without
+    Snakemake, with the tables under ``root`` as the rules lay them out: the same wiring as the
+    rules. ``path(key, case)`` is where a table lands; ``stage(name, cases)`` runs one stage.
     """
 
     def __init__(self, root: Path, config: dict):
+        from twostep.stages import Paths
+
         self.root = Path(root)
         self.cfg = config
+        self.paths = Paths(self.root)
 
     def path(self, key: str, case: str | None = None) -> Path:
-        from twostep import io
+        return self.paths.output(key, case)
 
-        p = self.root / io.TABLES[key].path.format(case=case)
-        p.parent.mkdir(parents=True, exist_ok=True)
-        return p
+    def stage(self, name: str, cases=None):
+        from twostep.config import cases as all_cases
+        from twostep.stages import run_stage, stage_params
 
-    def _paths(self, case=None, **keys):
-        return {name: self.path(key, case) for name, key in keys.items()}
+        known = all_cases(self.cfg)
+        chosen = known if cases is None else {c: known[c] for c in cases}
+        run_stage(name, stage_params(self.cfg, name), self.paths, chosen)
+        return self
 
     def hull(self):
-        from twostep import hull
-
-        hull.run(self._paths(sections="sections", contours="contours", hydrostatics="hydrostatics", mass="mass", stiffness="stiffness"),
-                 ship=self.cfg["ship"], **self.cfg["hull"])
+        return self.stage("hull")
 
     def hydro(self):
-        from twostep import sections
-
-        sections.run(self._paths(sections="sections", contours="contours"), self._paths(coefficients="sectional_coefficients", impact="impact_added_mass"),
-                     hydro=self.cfg["hydro"], ship=self.cfg["ship"])
+        return self.stage("hydro")
 
     def transfer_functions(self):
-        from twostep import strip
-        from twostep.config import cases
-
-        return strip.run_transfer_functions(
-            self._paths(sections="sections", mass="mass", hydrostatics="hydrostatics", coefficients="sectional_coefficients"),
-            self._paths(transfer_functions="transfer_functions"), linear=self.cfg["linear"], ship=self.cfg["ship"], speed=self.cfg["speed"],
-            case_wavelength_over_length=sorted({c["wavelength_over_length"] for c in cases(self.cfg).values()}),
-        )
-
-    def linear(self, case: str):
-        from twostep import strip
-        from twostep.config import cases
-
-        strip.run_case(self._paths(transfer_functions="transfer_functions", sections="sections"),
-                       self._paths(case, linear="linear", relative_motion="relative_motion", summary="summary_linear"),
-                       linear=self.cfg["linear"], ship=self.cfg["ship"], speed=self.cfg["speed"], case=cases(self.cfg)[case])
+        return self.stage("transfer_functions")
 
     def modes(self):
-        from twostep import beam
+        return self.stage("modes")
 
-        beam.run(self._paths(mass="mass", stiffness="stiffness", sections="sections", impact="impact_added_mass"),
-                 self._paths(frequencies="mode_frequencies", shapes="mode_shapes"),
-                 modes=self.cfg["modes"], ship=self.cfg["ship"], log_decrement=self.cfg["whipping"]["log_decrement"])
+    def linear(self, case: str):
+        return self.stage("linear", [case])
 
     def slamming(self, case: str):
-        from twostep import slamming
-
-        slamming.run(self._paths(case, relative_motion="relative_motion", impact="impact_added_mass", sections="sections", contours="contours"),
-                     self._paths(case, events="slam_events", loads="slam_loads"), slamming=self.cfg["slamming"], ship=self.cfg["ship"])
+        return self.stage("slamming", [case])
 
     def whipping(self, case: str):
-        from twostep import whipping
-        from twostep.config import encounter_period
-
-        period = encounter_period(self.cfg, case)
-        whipping.run(
-            self._paths(case, loads="slam_loads", frequencies="mode_frequencies", shapes="mode_shapes", mass="mass", sections="sections", impact="impact_added_mass"),
-            self._paths(case, whipping="whipping", modal="whipping_modes", sections="whipping_sections"),
-            whipping=self.cfg["whipping"], added_mass_factor=self.cfg["modes"]["added_mass_factor"], ship=self.cfg["ship"], period_s=period,
-        )
+        return self.stage("whipping", [case])
 
     def superpose(self, case: str):
-        from twostep import superpose
-        from twostep.config import cases
-
-        superpose.run(
-            self._paths(case, linear="linear", summary_linear="summary_linear", transfer_functions="transfer_functions", whipping="whipping",
-                        whipping_sections="whipping_sections"),
-            self._paths(case, total="total", summary="summary", envelope="envelope"),
-            ship=self.cfg["ship"], speed=self.cfg["speed"], case=cases(self.cfg)[case],
-        )
+        return self.stage("superpose", [case])
 
     def all(self, cases: list[str]):
-        self.hull()
-        self.hydro()
-        self.transfer_functions()
-        self.modes()
-        for c in cases:
-            self.linear(c)
-            self.slamming(c)
-            self.whipping(c)
-            self.superpose(c)
+        for name in ("hull", "hydro", "transfer_functions", "modes"):
+            self.stage(name)
+        for name in ("linear", "slamming", "whipping", "superpose"):
+            self.stage(name, cases)
         return self

@@ -10,7 +10,9 @@ References used as oracles:
   section 5, "Timoshenko beam": psi' = 0 and w' - psi = 0 at both ends), whose
   characteristic determinant is solved numerically here with scipy;
 * identities: exact strip integration of mass and moments, mass orthogonality, rigid modes,
-  damping ratio from the log decrement.
+  damping ratio from the log decrement (twostep.whipping.damping_ratio, used with these modes).
+
+The stage tests run twostep.stages.modes through twostep.stages.run_stage on synthetic tables.
 """
 
 from __future__ import annotations
@@ -18,11 +20,13 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import pandas as pd
 import pytest
 from scipy.optimize import brentq
 
 from twostep import beam, io
+from twostep.config import schema_defaults
+from twostep.stages import Paths, run_stage
+from twostep.whipping import damping_ratio
 
 BL = np.array([4.730041, 7.853205, 10.995608])
 
@@ -86,6 +90,11 @@ def s175_like(n_strips=40, aft=-1.66, fp=175.0):
 
 def frequencies(md):
     return md.omega_rad_s / (2 * math.pi)
+
+
+def modes_section(**overrides):
+    """The ``modes`` config section: the schema's defaults with ``overrides``."""
+    return {**schema_defaults("modes"), **overrides}
 
 
 # ----------------------------------------------------------------------------- element
@@ -242,8 +251,8 @@ def test_rotary_inertia_lowers_frequencies():
 def test_s175_like_mesh_convergence_orthogonality_rigid_modes_and_wet_below_dry():
     edges, mass, ei, kga, m_inf = s175_like()
     girder = {"edges_m": edges, "mass_kg_m": mass, "ei_nm2": ei, "kga_n": kga}
-    dry60, wet60 = beam.hull_modes(girder, m_inf, modes={"n_elements": 60}, depth_m=15.4)
-    dry120, wet120 = beam.hull_modes(girder, m_inf, modes={"n_elements": 120}, depth_m=15.4)
+    dry60, wet60 = beam.hull_modes(girder, m_inf, modes=modes_section(n_elements=60, n_elastic_modes=5), depth_m=15.4)
+    dry120, wet120 = beam.hull_modes(girder, m_inf, modes=modes_section(n_elements=120, n_elastic_modes=5), depth_m=15.4)
     f60, f120 = frequencies(wet60), frequencies(wet120)
     assert abs(f60[2] / f120[2] - 1.0) < 5e-3
     assert abs(f60[3] / f120[3] - 1.0) < 5e-3
@@ -294,47 +303,53 @@ def test_modes_are_mass_orthogonal():
 
 
 def test_damping_ratio_from_log_decrement():
-    assert beam.damping_ratio(0.051) == pytest.approx(0.008117, abs=5e-7)
-    z = beam.damping_ratio(0.3)
+    assert damping_ratio(0.051) == pytest.approx(0.008117, abs=5e-7)
+    z = damping_ratio(0.3)
     # successive peaks of the damped free decay: ratio exp(2 pi z / sqrt(1 - z^2)) = exp(delta)
     assert 2 * math.pi * z / math.sqrt(1 - z * z) == pytest.approx(0.3, rel=1e-12)
 
 
 # ----------------------------------------------------------------------------- stage
-def _write_uniform_hull(tmp, *, n=30, L=150.0, m=1.2e5, ei=8e12, area=1e6, g=8e10, draught=8.0, b=20.0):
-    """Synthetic hull tables: uniform mass and stiffness; added mass m_inf(d) = c d per strip."""
+def _write_uniform_hull(root, *, n=30, L=150.0, m=1.2e5, ei=8e12, area=1e6, g=8e10, draught=8.0, b=20.0):
+    """Synthetic hull tables below ``root``: uniform mass and stiffness; added mass m_inf(d) = c d per strip."""
+    paths = Paths(root)
     edges = np.linspace(-2.0, L - 2.0, n + 1)
     xc = 0.5 * (edges[1:] + edges[:-1])
     strips = np.arange(n)
-    pd.DataFrame(
-        {"strip": strips, "x_m": xc, "x_aft_m": edges[:-1], "x_fore_m": edges[1:], "keel_z_m": 0.0,
-         "breadth_m": b, "draught_m": draught, "area_m2": b * draught, "deck_breadth_m": b}
-    ).to_csv(tmp / "sections.csv", index=False)
-    pd.DataFrame({"strip": strips, "x_m": xc, "mass_kg_m": m}).to_csv(tmp / "mass.csv", index=False)
-    pd.DataFrame(
-        {"strip": strips, "x_m": xc, "ei_nm2": ei, "shear_area_m2": area, "shear_modulus_pa": g}
-    ).to_csv(tmp / "stiffness.csv", index=False)
+    full = np.full(n, 1.0)
     d = np.linspace(0.5, 15.0, 30)
-    rows = [(s, xc[s], dd, b, 1.0e4 * dd, 1.0e4) for s in strips for dd in d]
-    pd.DataFrame(rows, columns=["strip", "x_m", "draught_m", "breadth_m", "m_inf_kg_m", "dm_inf_dd_kg_m2"]).to_csv(
-        tmp / "impact.csv", index=False
-    )
-    return {k: str(tmp / f"{k}.csv") for k in ("sections", "mass", "stiffness", "impact")}
+    io.write_tables({
+        "sections": (
+            {"strip": strips, "x_m": xc, "x_aft_m": edges[:-1], "x_fore_m": edges[1:], "keel_z_m": 0.0 * full,
+             "breadth_m": b * full, "draught_m": draught * full, "area_m2": b * draught * full, "deck_breadth_m": b * full},
+            paths.output("sections"),
+        ),
+        "mass": ({"strip": strips, "x_m": xc, "mass_kg_m": m * full}, paths.output("mass")),
+        "stiffness": (
+            {"strip": strips, "x_m": xc, "ei_nm2": ei * full, "shear_area_m2": area * full, "shear_modulus_pa": g * full},
+            paths.output("stiffness"),
+        ),
+        "impact_added_mass": (
+            {"strip": np.repeat(strips, d.size), "x_m": np.repeat(xc, d.size), "draught_m": np.tile(d, n),
+             "breadth_m": np.full(n * d.size, b), "m_inf_kg_m": 1.0e4 * np.tile(d, n), "dm_inf_dd_kg_m2": np.full(n * d.size, 1.0e4)},
+            paths.output("impact_added_mass"),
+        ),
+    })
+    return paths
+
+
+def _run_modes(paths, **modes):
+    run_stage("modes", {"modes": modes_section(**modes), "ship": {"depth_m": 15.4}}, paths, {})
 
 
 def test_run_writes_documented_tables_in_hz_newton_metres(tmp_path):
     L, m, ei, draught = 150.0, 1.2e5, 8e12, 8.0
-    inputs = _write_uniform_hull(tmp_path, L=L, m=m, ei=ei, draught=draught)
-    outputs = {"frequencies": str(tmp_path / "out" / "frequencies.csv"), "shapes": str(tmp_path / "out" / "shapes.csv")}
+    paths = _write_uniform_hull(tmp_path, L=L, m=m, ei=ei, draught=draught)
     factor = 0.8
-    beam.run(
-        inputs, outputs,
-        modes={"beam": "euler_bernoulli", "n_elements": 60, "n_elastic_modes": 4, "added_mass_factor": factor,
-               "section_gyradius_over_depth": 0.289},
-        ship={"depth_m": 15.4}, log_decrement=0.051,
-    )
-    freq = io.read_table(outputs["frequencies"], "mode_frequencies")
-    shapes = io.read_table(outputs["shapes"], "mode_shapes")
+    _run_modes(paths, beam="euler_bernoulli", n_elements=60, n_elastic_modes=4, added_mass_factor=factor)
+    freq = io.read_frame(paths.output("mode_frequencies"), "mode_frequencies")
+    shapes = io.read_frame(paths.output("mode_shapes"), "mode_shapes")
+    wet = io.read_frame(paths.output("wet_mass"), "wet_mass")
     assert list(freq["mode"]) == [0, 1, 2, 3, 4, 5]
     assert list(freq["name"]) == ["heave", "pitch", "2-node", "3-node", "4-node", "5-node"]
     m_wet = m + factor * 1.0e4 * draught
@@ -346,7 +361,12 @@ def test_run_writes_documented_tables_in_hz_newton_metres(tmp_path):
     assert freq["generalised_mass_kg"].to_numpy()[2:] == pytest.approx(m_wet * L / 4, rel=1e-3)
     om = 2 * np.pi * freq["wet_hz"].to_numpy()
     assert freq["generalised_stiffness_n_m"].to_numpy() == pytest.approx(om**2 * freq["generalised_mass_kg"], rel=1e-8)
-    assert list(freq["damping_ratio"]) == pytest.approx([0, 0] + [0.008117] * 4, abs=5e-7)
+    assert "damping_ratio" not in freq.columns  # the damping belongs to the whipping stage
+    # the wet mass: the structural mass plus factor x m_inf at the still-water draught, every strip
+    assert list(wet.columns) == io.columns("wet_mass") and list(wet["strip"]) == list(range(30))
+    assert wet["mass_kg_m"].to_numpy() == pytest.approx(m, rel=1e-15)
+    assert wet["added_mass_kg_m"].to_numpy() == pytest.approx(factor * 1.0e4 * draught, rel=1e-12)
+    assert np.array_equal(wet["wet_mass_kg_m"], wet["mass_kg_m"] + wet["added_mass_kg_m"])
     # shapes: nodes over the hull extent, unit bow deflection, moment in N m
     s2 = shapes[shapes["mode"] == 2]
     assert len(shapes) == 6 * 61
@@ -360,17 +380,29 @@ def test_run_writes_documented_tables_in_hz_newton_metres(tmp_path):
     assert np.all(shapes.loc[shapes["mode"] < 2, ["bending_moment_nm", "shear_force_n"]].to_numpy() == 0.0)
 
 
-def test_run_default_timoshenko_and_plot(tmp_path):
-    from twostep.plots import modes as plot
+def test_wet_modes_are_computed_with_the_written_wet_mass(tmp_path):
+    """The wet frequencies of the stage are those of free_free_modes on wet_mass.csv, bit for bit."""
+    paths = _write_uniform_hull(tmp_path, area=1.0)
+    _run_modes(paths, added_mass_factor=0.9, n_elastic_modes=3)
+    wet = io.read_table(paths.output("wet_mass"), "wet_mass")
+    freq = io.read_table(paths.output("mode_frequencies"), "mode_frequencies")
+    p = modes_section()
+    edges = np.linspace(-2.0, 148.0, 31)
+    md = beam.free_free_modes(
+        edges, wet["wet_mass_kg_m"], 8e12, 8e10, rotary_kg_m=wet["mass_kg_m"] * (p["section_gyradius_over_depth"] * 15.4) ** 2,
+        n_elements=p["n_elements"], n_elastic_modes=3,
+    )
+    assert np.array_equal(md.frequency_hz, freq["wet_hz"])
 
-    inputs = _write_uniform_hull(tmp_path, area=1.0)
-    out = {"frequencies": str(tmp_path / "f.csv"), "shapes": str(tmp_path / "s.csv")}
-    beam.run(inputs, out, modes={}, ship={"depth_m": 15.4}, log_decrement=0.051)
-    freq = pd.read_csv(out["frequencies"])
-    assert len(freq) == 7
+
+def test_run_default_timoshenko_and_plot(tmp_path):
+    paths = _write_uniform_hull(tmp_path, area=1.0)
+    _run_modes(paths)
+    freq = io.read_frame(paths.output("mode_frequencies"), "mode_frequencies")
+    assert len(freq) == 2 + schema_defaults("modes")["n_elastic_modes"]
     assert np.all(freq["wet_hz"][2:] < freq["dry_hz"][2:])
-    png = tmp_path / "mode_shapes.png"
-    plot.run(out, {"figure": str(png)})
+    run_stage("plot_modes", {}, paths, {})
+    png = tmp_path / "results" / "figures" / "mode_shapes.png"
     assert png.stat().st_size > 10_000
 
 
@@ -383,21 +415,47 @@ def test_bad_input_names_the_field():
     with pytest.raises(ValueError, match=r"ei_nm2\[0\] = 0.0"):
         beam.free_free_modes([0, 1], 1.0, 0.0)
     with pytest.raises(ValueError, match="modes.beam = 'x'"):
-        beam.hull_modes({}, [], modes={"beam": "x"}, depth_m=1.0)
+        beam.hull_modes({}, [], modes=modes_section(beam="x"), depth_m=1.0)
     with pytest.raises(ValueError, match="unknown key"):
-        beam.hull_modes({}, [], modes={"n_element": 3}, depth_m=1.0)
+        beam.hull_modes({}, [], modes=modes_section(n_element=3), depth_m=1.0)
+    with pytest.raises(ValueError, match=r"missing key\(s\) modes.n_elements"):
+        beam.hull_modes({}, [], modes={k: v for k, v in modes_section().items() if k != "n_elements"}, depth_m=1.0)
+    with pytest.raises(ValueError, match="modes.added_mass_factor = -1"):
+        beam.hull_modes({}, [], modes=modes_section(added_mass_factor=-1), depth_m=1.0)
     with pytest.raises(ValueError, match="log_decrement"):
-        beam.damping_ratio(-0.1)
+        damping_ratio(-0.1)
 
 
 def test_non_contiguous_strips_and_short_added_mass_table_are_refused(tmp_path):
-    inputs = _write_uniform_hull(tmp_path)
-    out = {"frequencies": str(tmp_path / "f.csv"), "shapes": str(tmp_path / "s.csv")}
-    sec = pd.read_csv(inputs["sections"])
-    sec.loc[5, "x_aft_m"] += 0.5
-    sec.to_csv(inputs["sections"], index=False)
+    paths = _write_uniform_hull(tmp_path)
+    sec = io.read_table(paths.output("sections"), "sections")
+    sec["x_aft_m"] = sec["x_aft_m"].astype(float)  # integral values read back as integers
+    sec["x_aft_m"][5] += 0.5
+    io.write_table(sec, paths.output("sections"), "sections")
     with pytest.raises(ValueError, match="contiguous"):
-        beam.run(inputs, out, modes={}, ship={"depth_m": 15.4}, log_decrement=0.051)
-    inputs = _write_uniform_hull(tmp_path, draught=16.0)
+        _run_modes(paths)
+    paths = _write_uniform_hull(tmp_path, draught=16.0)
     with pytest.raises(ValueError, match="design local draught"):
-        beam.run(inputs, out, modes={}, ship={"depth_m": 15.4}, log_decrement=0.051)
+        _run_modes(paths)
+
+
+def test_mismatched_mass_table_and_missing_added_mass_are_refused(tmp_path):
+    paths = _write_uniform_hull(tmp_path, n=10)
+    mass = io.read_table(paths.output("mass"), "mass")
+    io.write_table(mass.where(mass["strip"] != 3), paths.output("mass"), "mass")
+    with pytest.raises(ValueError, match="mass table: strips"):
+        _run_modes(paths)
+    paths = _write_uniform_hull(tmp_path, n=10)
+    imp = io.read_table(paths.output("impact_added_mass"), "impact_added_mass")
+    io.write_table(imp.where(imp["strip"] != 4), paths.output("impact_added_mass"), "impact_added_mass")
+    with pytest.raises(ValueError, match="no rows for strip 4"):
+        _run_modes(paths)
+
+
+def test_added_mass_at_draught_interpolates_each_strip_table():
+    """Linear in the immersion between rows given in any order, 0 at zero immersion, 0 above the water."""
+    got = beam.added_mass_at_draught(
+        [1.0, 3.0, 0.0], [np.array([4.0, 2.0]), np.array([2.0, 4.0, 0.0]), np.array([])],
+        [np.array([40.0, 20.0]), np.array([10.0, 30.0, 0.0]), np.array([])],
+    )
+    assert got == pytest.approx([10.0, 20.0, 0.0], rel=1e-15)

@@ -7,63 +7,63 @@ KB 5.21 m, BM_L 206 m), and box and wedge hulls whose hydrostatics are known in 
 
 from __future__ import annotations
 
+import copy
+import re
+import subprocess
+import sys
+
 import numpy as np
 import pandas as pd
 import pytest
 
-from twostep import hull, io
+from conftest import s175_config
+from twostep import hull, io, offsets, stages
 from twostep.config import embedded_offsets
+from twostep.offsets import HullError, read_offsets
+from twostep.stages import Paths
+from twostep.strips import Strips
 
-S175 = dict(length_m=175.0, breadth_m=25.4, draught_m=9.5, depth_m=15.4, kg_m=9.55)
 RHO = 1025.0
+HULL_TABLES = ("sections", "contours", "hydrostatics", "mass", "stiffness")
+_CONFIG = s175_config()  # the default config, validated once (schema defaults filled in)
 
 
-def ship(**over):
-    d = dict(S175, offsets_csv=None, pitch_gyradius_over_length=0.24, water_density_kg_m3=RHO)
-    d.update(over)
-    return d
-
-
-def hull_params(**over):
-    d = dict(
-        n_strips=40,
-        flare_extension="top_slope",
-        mass_csv=None,
-        stiffness_csv=None,
-        youngs_modulus_pa=2.06e11,
-        shear_modulus_pa=7.9e10,
-        midship_inertia_m4=60.0,
-        midship_shear_area_m2=1.0,
-        stiffness_end_fraction=0.2,
-        stiffness_parallel_from_x_over_l=0.3,
-        stiffness_parallel_to_x_over_l=0.7,
-    )
-    d.update(over)
-    return d
+def config(ship_kw=None, **hull_kw):
+    """The validated default config (S175: L 175 m, B 25.4 m, T 9.5 m, D 15.4 m, KG 9.55 m,
+    40 strips, trapezoidal mass, parametric stiffness) with ``ship`` and ``hull`` keys changed."""
+    cfg = copy.deepcopy(_CONFIG)
+    cfg["ship"].update(ship_kw or {})
+    cfg["hull"].update(hull_kw)
+    return cfg
 
 
 def outputs(tmp_path):
-    return {k: tmp_path / f"{k}.csv" for k in ("sections", "contours", "hydrostatics", "mass", "stiffness")}
+    return {k: Paths(tmp_path).output(k) for k in HULL_TABLES}
+
+
+def run_stage(tmp_path, cfg):
+    """The hull stage through the stage layer, with the keys its registry entry lists."""
+    stages.run_stage("hull", stages.stage_params(cfg, "hull"), Paths(tmp_path), {})
+    out = outputs(tmp_path)
+    return out, pd.read_csv(out["hydrostatics"]).set_index("quantity")["value"]
 
 
 def run_hull(tmp_path, ship_kw=None, **hull_kw):
-    out = outputs(tmp_path)
-    hull.run(out, ship=ship(**(ship_kw or {})), **hull_params(**hull_kw))
-    hs = pd.read_csv(out["hydrostatics"]).set_index("quantity")["value"]
-    return out, hs
+    return run_stage(tmp_path, config(ship_kw, **hull_kw))
 
 
 def s175_model(n_strips=40, rule="top_slope"):
-    stations = hull.read_offsets(embedded_offsets(), draught_m=9.5)
+    stations = read_offsets(embedded_offsets(), draught_m=9.5)
     return hull.build_strips(stations, n_strips=n_strips, draught_m=9.5, depth_m=15.4, breadth_m=25.4, flare_extension=rule)
 
 
 def s175_hydrostatics(n_strips):
-    stations = hull.read_offsets(embedded_offsets(), draught_m=9.5)
+    stations = read_offsets(embedded_offsets(), draught_m=9.5)
     dims = dict(draught_m=9.5, depth_m=15.4, breadth_m=25.4)
-    model = hull.build_strips(stations, n_strips=n_strips, **dims)
+    strips, contours = hull.build_strips(stations, n_strips=n_strips, **dims)
     mid = hull.section_at(stations, 87.5, **dims)
-    return hull.hydrostatics(model, length_m=175.0, breadth_m=25.4, draught_m=9.5, kg_m=9.55, water_density_kg_m3=RHO, midship_section=mid)
+    return hull.hydrostatics(strips, contours, length_m=175.0, breadth_m=25.4, draught_m=9.5, kg_m=9.55,
+                             water_density_kg_m3=RHO, midship_section=mid)
 
 
 # ----------------------------------------------------------------------------- S175
@@ -110,13 +110,13 @@ def test_mass_distribution_has_the_study_shape(tmp_path):
 
 
 def test_infeasible_gyradius_is_an_error_naming_the_key(tmp_path):
-    with pytest.raises(hull.HullError, match="pitch_gyradius_over_length"):
+    with pytest.raises(HullError, match="pitch_gyradius_over_length"):
         run_hull(tmp_path, ship_kw={"pitch_gyradius_over_length": 0.45})
     assert not any(p.exists() for p in outputs(tmp_path).values())
 
 
 def test_flare_extension_continues_the_top_slope_capped_at_half_breadth():
-    stations = hull.read_offsets(embedded_offsets(), draught_m=9.5)
+    stations = read_offsets(embedded_offsets(), draught_m=9.5)
     fp = stations[-1]  # z 10 -> 11 m: half-breadth 0.11 -> 0.28 m
     y = hull.extend_half_breadth(fp, np.array([12.0, 15.4]), rule="top_slope", max_half_breadth_m=12.7)
     assert y == pytest.approx([0.28 + 0.17, 0.28 + 0.17 * 4.4])
@@ -149,7 +149,7 @@ def write_offsets(path, xs, section):
     for i, x in enumerate(xs):
         z, y = section(x)
         rows += [(float(i), x, zz, yy) for zz, yy in zip(z, y)]
-    pd.DataFrame(rows, columns=hull.OFFSET_COLUMNS).to_csv(path, index=False)
+    pd.DataFrame(rows, columns=offsets.OFFSET_COLUMNS).to_csv(path, index=False)
     return path
 
 
@@ -164,9 +164,7 @@ def test_box_barge(tmp_path):
     L, B, T, D = 100.0, 20.0, 5.0, 10.0
     box = lambda x: ([D, T, 0.0, 0.0], [B / 2, B / 2, B / 2, 0.0])
     sh = analytic_ship(tmp_path, box, L=L, B=B, T=T, D=D)
-    out = outputs(tmp_path)
-    hull.run(out, ship=sh, **hull_params())
-    hs = pd.read_csv(out["hydrostatics"]).set_index("quantity")["value"]
+    out, hs = run_hull(tmp_path, sh)
     n = 40
     assert hs["volume"] == pytest.approx(L * B * T, rel=1e-10)
     assert hs["lcb_from_ap"] == pytest.approx(L / 2, rel=1e-10)
@@ -186,9 +184,7 @@ def test_wedge_section_hull(tmp_path):
     L, B, T, D = 100.0, 20.0, 5.0, 10.0
     wedge = lambda x: ([D, T, 0.0], [B / 2 * D / T, B / 2, 0.0])  # straight sides through the keel
     sh = analytic_ship(tmp_path, wedge, L=L, B=B, T=T, D=D)
-    out = outputs(tmp_path)
-    hull.run(out, ship=sh, **hull_params(flare_extension="top_slope"))
-    hs = pd.read_csv(out["hydrostatics"]).set_index("quantity")["value"]
+    out, hs = run_hull(tmp_path, sh, flare_extension="top_slope")
     assert hs["volume"] == pytest.approx(L * B * T / 2, rel=1e-10)
     assert hs["kb"] == pytest.approx(2 * T / 3, rel=1e-10)
     assert hs["cm"] == pytest.approx(0.5, rel=1e-10)
@@ -205,10 +201,10 @@ def test_hull_with_linear_breadth_has_lcb_at_two_thirds(tmp_path):
         hb = B / 2 * x / L
         rows += [(float(i), x, D, hb), (float(i), x, 0.0, hb), (float(i), x, 0.0, 0.0)]
     csv = tmp_path / "wedge_plan.csv"
-    pd.DataFrame(rows, columns=hull.OFFSET_COLUMNS).to_csv(csv, index=False)
-    stations = hull.read_offsets(csv, draught_m=T)
-    model = hull.build_strips(stations, n_strips=200, draught_m=T, depth_m=D, breadth_m=B)
-    hs = hull.hydrostatics(model, length_m=L, breadth_m=B, draught_m=T, kg_m=3.0, water_density_kg_m3=RHO,
+    pd.DataFrame(rows, columns=offsets.OFFSET_COLUMNS).to_csv(csv, index=False)
+    stations = read_offsets(csv, draught_m=T)
+    strips, contours = hull.build_strips(stations, n_strips=200, draught_m=T, depth_m=D, breadth_m=B)
+    hs = hull.hydrostatics(strips, contours, length_m=L, breadth_m=B, draught_m=T, kg_m=3.0, water_density_kg_m3=RHO,
                            midship_section=hull.section_at(stations, L / 2, draught_m=T, depth_m=D, breadth_m=B))
     assert hs["volume"][0] == pytest.approx(L * B * T / 2, rel=1e-10)
     assert hs["lcb_from_ap"][0] == pytest.approx(2 * L / 3, rel=1e-5)
@@ -231,12 +227,11 @@ def test_user_mass_and_stiffness_files_replace_the_defaults(tmp_path):
     m = pd.read_csv(out["mass"])
     user = tmp_path / "user_mass.csv"
     pd.DataFrame({"x_m": [-5.0, 87.5, 180.0], "mass_kg_m": [1.0, 1.0, 1.0]}).to_csv(user, index=False)
-    with pytest.raises(hull.HullError, match="hull.mass_csv"):  # does not float at T
+    with pytest.raises(HullError, match="hull.mass_csv"):  # does not float at T
         run_hull(tmp_path / "a", mass_csv=str(user))
     m[["x_m", "mass_kg_m"]].to_csv(user, index=False)
     stiff = tmp_path / "user_stiffness.csv"
     pd.DataFrame({"x_m": [-5.0, 180.0], "ei_nm2": [3e12, 3e12], "shear_area_m2": [2.0, 2.0]}).to_csv(stiff, index=False)
-    (tmp_path / "b").mkdir()
     out2, _ = run_hull(tmp_path / "b", mass_csv=str(user), stiffness_csv=str(stiff))
     assert np.allclose(pd.read_csv(out2["mass"]).mass_kg_m, m.mass_kg_m, rtol=1e-9)
     s = pd.read_csv(out2["stiffness"])
@@ -287,18 +282,101 @@ def test_bad_hull_gives_its_message_with_station_and_line(tmp_path, case):
     bad = change(s175_rows())
     path = tmp_path / "bad.csv"
     bad.to_csv(path, index=False)
-    with pytest.raises(hull.HullError, match=message):
-        hull.read_offsets(path, draught_m=9.5)
+    with pytest.raises(HullError, match=message):
+        read_offsets(path, draught_m=9.5)
 
 
 def test_missing_columns_are_named(tmp_path):
     path = tmp_path / "bad.csv"
     s175_rows().rename(columns={"half_breadth_m": "y"}).to_csv(path, index=False)
-    with pytest.raises(hull.HullError, match=r"missing column\(s\) \['half_breadth_m'\]"):
-        hull.read_offsets(path, draught_m=9.5)
+    with pytest.raises(HullError, match=r"missing column\(s\) \['half_breadth_m'\]"):
+        read_offsets(path, draught_m=9.5)
 
 
 def test_written_tables_have_the_documented_columns(tmp_path):
     out, _ = run_hull(tmp_path)
     for key, path in out.items():
         io.read_table(path, key)
+
+
+# ----------------------------------------------------------------------------- the offsets reader
+def test_offsets_reader_imports_neither_numpy_nor_pandas():
+    """The Snakefile reads the offsets when it is parsed: that must stay cheap."""
+    code = (
+        "import sys; from twostep.offsets import read_offsets; from twostep.config import embedded_offsets; "
+        "read_offsets(embedded_offsets(), draught_m=9.5); "
+        "print(sorted(m for m in ('numpy', 'pandas') if m in sys.modules))"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "[]"
+
+
+def test_offsets_read_as_pandas_reads_them(tmp_path):
+    """Same stations, top-down or bottom-up, with comments and blank lines anywhere."""
+    rows = s175_rows()
+    stations = read_offsets(embedded_offsets(), draught_m=9.5)
+    assert [s.station for s in stations] == list(dict.fromkeys(rows.station))
+    for s in stations:
+        g = rows[rows.station == s.station].iloc[::-1]  # the file runs top-down
+        assert s.x_m == g.x_from_ap_m.iloc[0]
+        assert s.z_m == tuple(g.z_above_base_m) and s.half_breadth_m == tuple(g.half_breadth_m)
+    up = tmp_path / "bottom_up.csv"
+    text = rows.iloc[::-1].sort_values("station", kind="stable").to_csv(index=False).splitlines()
+    up.write_text("\n".join(["# a comment", "", text[0], "# another", *(t + "  # inline" for t in text[1:])]) + "\n")
+    assert read_offsets(up, draught_m=9.5) == stations
+
+
+def test_offsets_messages_count_comment_and_blank_lines(tmp_path):
+    text = s175_rows().to_csv(index=False).splitlines()
+    fields = text[8].split(",")
+    text[8] = ",".join([*fields[:2], "", *fields[3:]])  # data row 8: no height
+    path = tmp_path / "bad.csv"
+    path.write_text("\n".join(["# offsets", "", *text]) + "\n")
+    with pytest.raises(HullError, match=r"bad.csv:\n  - line 11: column z_above_base_m = '': expected a finite number"):
+        read_offsets(path, draught_m=9.5)
+
+
+BAD_DISTRIBUTIONS = {
+    "not a number": ("x_m,mass_kg_m\n0,1\n50,x1\n180,1\n", r"line 3: column mass_kg_m = 'x1': expected a finite number"),
+    "negative": ("# mass\nx_m,mass_kg_m\n0,1\n50,-2\n180,1\n", r"line 4: column mass_kg_m = -2.0: expected a value >= 0"),
+    "x not increasing": ("x_m,mass_kg_m\n0,1\n0,1\n180,1\n", r"line 3: x_m = 0.0 after x_m = 0.0 on line 2; expected x_m to increase"),
+    "missing column": ("x_m,mass\n0,1\n180,1\n", r"missing column\(s\) \['mass_kg_m'\]; expected x_m and \['mass_kg_m'\]"),
+    "one row": ("x_m,mass_kg_m\n0,1\n", r"1 data row\(s\); expected at least 2"),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD_DISTRIBUTIONS))
+def test_bad_mass_file_gives_its_message_with_file_line_column_and_value(tmp_path, case):
+    text, message = BAD_DISTRIBUTIONS[case]
+    path = tmp_path / "mass.csv"
+    path.write_text(text)
+    with pytest.raises(HullError, match=rf"mass file {re.escape(str(path))}:(\n  - .*)*\s*{message}"):
+        offsets.read_mass_csv(path)
+
+
+def test_distribution_must_cover_the_strips(tmp_path):
+    path = tmp_path / "stiffness.csv"
+    path.write_text("x_m,ei_nm2,shear_area_m2\n10,1e12,1\n180,1e12,1\n")
+    data = offsets.read_stiffness_csv(path)
+    assert data == {"x_m": [10.0, 180.0], "ei_nm2": [1e12, 1e12], "shear_area_m2": [1.0, 1.0]}
+    with pytest.raises(HullError, match=rf"stiffness file {re.escape(str(path))}: x_m covers 10.0 to 180.0 m; expected it to cover"):
+        run_hull(tmp_path, stiffness_csv=str(path))
+    x = np.array([10.0, 95.0, 180.0])
+    on = hull.distribution_on_strips(data, x, source="here")
+    assert np.array_equal(on["ei_nm2"], [1e12] * 3) and np.array_equal(on["x_m"], x)
+
+
+# ----------------------------------------------------------------------------- the strip model
+def test_build_strips_gives_the_strips_of_the_sections_table(tmp_path):
+    strips, contours = s175_model()
+    assert isinstance(strips, Strips) and len(strips) == len(contours) == 40
+    out, _ = run_hull(tmp_path)
+    read = Strips.from_columns(io.read_table(out["sections"], "sections"))
+    for name in ("strip", "x_m", "x_aft_m", "x_fore_m", "keel_z_m", "breadth_m", "draught_m", "area_m2", "deck_breadth_m"):
+        assert np.array_equal(getattr(read, name), getattr(strips, name)), name
+    con = io.read_table(out["contours"], "contours")
+    for i in (0, 20, 39):
+        z, y, ext = contours.contour(i)
+        mine = con["strip"] == i
+        assert np.array_equal(con["z_m"][mine], z) and np.array_equal(con["half_breadth_m"][mine], y)
+        assert np.array_equal(con["extended"][mine], ext.astype(int))

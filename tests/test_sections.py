@@ -31,8 +31,10 @@ from scipy.integrate import quad
 from scipy.special import exp1
 
 from twostep import GRAVITY_M_S2 as G
-from twostep import hull, io
-from twostep import sections as S
+from twostep import hull, impact, io, mapping, multipole
+from twostep.config import embedded_offsets
+from twostep.offsets import read_offsets
+from twostep.stages import Paths, run_stage
 
 RHO = 1025.0
 
@@ -46,10 +48,10 @@ def semicircle(radius=1.0, top=None, n=200):
 
 
 def lewis_contour(breadth, draught, sigma, n=200):
-    mp = S.lewis_mapping(breadth, draught, sigma * breadth * draught)
+    mp = mapping.lewis_mapping(breadth, draught, sigma * breadth * draught)
     assert mp.kind == "lewis"
     th = np.linspace(0.0, 0.5 * np.pi, n)
-    x, y = S.mapping_xy(th, mp.scale_m, mp.coefficients)
+    x, y = mapping.mapping_xy(th, mp.scale_m, mp.coefficients)
     return np.clip(x, 0, None), y + draught, mp
 
 
@@ -75,9 +77,9 @@ def bilge_section(half_breadth, bilge_radius, height, n=80):
 
 def s175_contours():
     """The S175 strips (40) with the hull stage's functions, independent of results/."""
-    stations = hull.read_offsets(hull.embedded_offsets(), draught_m=9.5)
-    model = hull.build_strips(stations, n_strips=40, draught_m=9.5, depth_m=15.4, breadth_m=25.4)
-    return hull.contour_table(model), hull.section_table(model, draught_m=9.5)
+    stations = read_offsets(embedded_offsets(), draught_m=9.5)
+    strips, contours = hull.build_strips(stations, n_strips=40, draught_m=9.5, depth_m=15.4, breadth_m=25.4)
+    return pd.DataFrame(hull.contour_table(strips, contours)), pd.DataFrame(hull.section_table(strips))
 
 
 # ------------------------------------------------------------------------------ E1
@@ -87,7 +89,7 @@ def test_exp1_matches_scipy_in_the_third_quadrant():
     ang = np.concatenate([-0.5 * np.pi - rng.random(20000) * 0.5 * np.pi, np.full(1000, -np.pi + 1e-13)])
     u = r * np.exp(1j * ang)
     ref = np.exp(u) * exp1(u)
-    got = S.scaled_exp1_third_quadrant(u)
+    got = multipole.scaled_exp1_third_quadrant(u)
     assert np.all(np.isfinite(got))
     assert np.max(np.abs(got / ref - 1)) < 1e-8
 
@@ -105,13 +107,13 @@ VUGTS_B33 = [  # omega sqrt(a/g), b33/(rho pi a^2/2) sqrt(a/g)
 
 @pytest.mark.parametrize("radius", [1.0, 12.7])
 def test_heaving_semicircle_against_ursell_as_published_by_vugts(radius):
-    mp = S.map_section(*semicircle(radius), radius, n_terms=4)
+    mp = mapping.map_section(*semicircle(radius), radius, n_terms=4)
     assert np.allclose(mp.coefficients, 0.0, atol=1e-3)
     area = 0.5 * np.pi * radius**2
     for table, which in ((VUGTS_A33, 0), (VUGTS_B33, 1)):
         w = np.array([t[0] for t in table])
         ref = np.array([t[1] for t in table])
-        out = S.heave_coefficients(mp.scale_m, mp.coefficients, w * np.sqrt(G / radius), rho_kg_m3=RHO)
+        out = multipole.heave_coefficients(mp.scale_m, mp.coefficients, w * np.sqrt(G / radius), rho_kg_m3=RHO)
         val = out[0] / (RHO * area) if which == 0 else out[1] / (RHO * area) * np.sqrt(radius / G)
         assert np.max(np.abs(val / ref - 1)) < 0.02, (which, val / ref - 1)
 
@@ -136,10 +138,10 @@ def test_energy_identity_and_infinite_frequency_limit_for_every_section():
     significant (b33' > 0.01) and to 1e-3 of the peak damping elsewhere.
     """
     for name, y, z, wl in _sections_for_identities():
-        mp = S.map_section(y, z, wl, n_terms=4, name=name)
+        mp = mapping.map_section(y, z, wl, n_terms=4, name=name)
         half_b = 0.5 * mp.breadth_m
         omega = np.linspace(0.05, 5.0, 150) * np.sqrt(G / half_b)
-        a33, b33, amp = S.heave_coefficients(mp.scale_m, mp.coefficients, omega, rho_kg_m3=RHO)
+        a33, b33, amp = multipole.heave_coefficients(mp.scale_m, mp.coefficients, omega, rho_kg_m3=RHO)
         energy = RHO * G**2 * amp**2 / omega**3
         scale = RHO * mp.area_m2 * np.sqrt(G / half_b)
         big = b33 / scale > 0.01
@@ -147,9 +149,9 @@ def test_energy_identity_and_infinite_frequency_limit_for_every_section():
         assert np.all(np.abs(b33[big] / energy[big] - 1) < 0.01), name
         assert np.all(np.abs(b33 - energy) < 0.01 * b33.max()), name
         assert np.all(b33 > 0) and np.all(amp > 0), name
-        a_inf = S.infinite_frequency_added_mass(mp.scale_m, mp.coefficients, RHO)
+        a_inf = mapping.infinite_frequency_added_mass(mp.scale_m, mp.coefficients, RHO)
         hi = np.array([50.0, 200.0]) * np.sqrt(G / half_b)  # K B/2 = 50 and 200
-        a_hi = S.heave_coefficients(mp.scale_m, mp.coefficients, hi, rho_kg_m3=RHO)[0]
+        a_hi = multipole.heave_coefficients(mp.scale_m, mp.coefficients, hi, rho_kg_m3=RHO)[0]
         err = np.abs(a_hi / a_inf - 1)
         assert err[1] < 0.005 and err[1] < err[0], (name, err)
 
@@ -162,20 +164,20 @@ def test_infinite_frequency_added_mass_of_the_mapping_against_the_panel_method()
     1.1) is compared with the Rankine panel method of this module applied to the Lewis contour.
     """
     for bt in (1.0, 2.0, 3.0, 4.0):
-        smin, smax = S.lewis_limits(bt / 2)
+        smin, smax = mapping.lewis_limits(bt / 2)
         for sig in (0.5, 0.6, 0.7, 0.8, 0.9, 0.99):
             if not smin + 0.02 < sig < min(smax, 0.995):
                 continue
             y, z, mp = lewis_contour(bt, 1.0, sig, n=400)
             if np.any(np.diff(z) < 0):
                 continue  # very full, wide Lewis forms have their lowest point off the centreline
-            analytic = S.infinite_frequency_added_mass(mp.scale_m, mp.coefficients, RHO)
-            _, m, _ = S.impact_added_mass(y, z, draughts_m=[0.0, 0.5, 1.0], rho_kg_m3=RHO, n_panels=64)
+            analytic = mapping.infinite_frequency_added_mass(mp.scale_m, mp.coefficients, RHO)
+            _, m, _ = impact.impact_added_mass(y, z, draughts_m=[0.0, 0.5, 1.0], rho_kg_m3=RHO, n_panels=64)
             assert abs(m[-1] / analytic - 1) < 0.005, (bt, sig, m[-1] / analytic)
     # the value quoted in METHODS.md 1.1: B/T = 2, sigma = 0.6 -> a1 = 0, a3 = 0.1194, C = 0.8322
-    mp = S.lewis_mapping(2.0, 1.0, 1.2)
+    mp = mapping.lewis_mapping(2.0, 1.0, 1.2)
     assert mp.coefficients == pytest.approx([0.0, 0.1194], abs=2e-4)
-    c_inf = S.infinite_frequency_added_mass(mp.scale_m, mp.coefficients, 1.0) / (np.pi * 4 / 8)
+    c_inf = mapping.infinite_frequency_added_mass(mp.scale_m, mp.coefficients, 1.0) / (np.pi * 4 / 8)
     assert c_inf == pytest.approx(0.8322, abs=2e-4)
 
 
@@ -184,12 +186,12 @@ def test_rectangle_has_no_irregular_frequency():
     multipole method must be smooth there (no spike in the second differences)."""
     b, t = 2.0, 1.0
     y, z = rectangle(b / 2, 1.5 * t)
-    mp = S.map_section(y, z, t, n_terms=4, name="rectangle")
+    mp = mapping.map_section(y, z, t, n_terms=4, name="rectangle")
     assert mp.breadth_m == pytest.approx(b) and mp.draught_m == pytest.approx(t)
     assert abs(mp.area_error) < 0.01
     nu_irr = np.pi / b / np.tanh(np.pi * t / b)
     omega = np.sqrt(G * nu_irr * np.linspace(0.7, 1.3, 121))
-    a33, b33, amp = S.heave_coefficients(mp.scale_m, mp.coefficients, omega, rho_kg_m3=RHO)
+    a33, b33, amp = multipole.heave_coefficients(mp.scale_m, mp.coefficients, omega, rho_kg_m3=RHO)
     for f in (a33, b33):
         d2 = np.abs(np.diff(f, 2))
         d1 = np.abs(np.diff(f))
@@ -204,10 +206,10 @@ def test_mapping_of_s175_sections_is_exact_in_breadth_draught_and_area():
     con, sec = s175_contours()
     for row in sec.itertuples():
         c = con[con.strip == row.strip]
-        mp = S.map_section(c.half_breadth_m, c.z_m, 9.5, n_terms=4, name=f"strip {row.strip}")
-        assert S.is_univalent(mp.scale_m, mp.coefficients)
+        mp = mapping.map_section(c.half_breadth_m, c.z_m, 9.5, n_terms=4, name=f"strip {row.strip}")
+        assert mapping.is_univalent(mp.scale_m, mp.coefficients)
         th = np.array([0.0, 0.5 * np.pi])
-        x, yv = S.mapping_xy(th, mp.scale_m, mp.coefficients)
+        x, yv = mapping.mapping_xy(th, mp.scale_m, mp.coefficients)
         assert x[1] == pytest.approx(0.5 * row.breadth_m, rel=1e-9, abs=1e-9)
         assert -yv[0] == pytest.approx(row.draught_m, rel=1e-9)
         assert abs(mp.mapped_area_m2 / row.area_m2 - 1) < 0.01, row.strip
@@ -216,10 +218,10 @@ def test_mapping_of_s175_sections_is_exact_in_breadth_draught_and_area():
 @pytest.mark.parametrize("n_terms", [2, 3, 4, 6])
 def test_mapping_of_a_lewis_form_recovers_it(n_terms):
     y, z, mp0 = lewis_contour(2.0, 1.0, 0.8)
-    mp = S.map_section(y, z, 1.0, n_terms=n_terms)
+    mp = mapping.map_section(y, z, 1.0, n_terms=n_terms)
     th = np.linspace(0, 0.5 * np.pi, 50)
-    x0, y0 = S.mapping_xy(th, mp0.scale_m, mp0.coefficients)
-    x1, y1 = S.mapping_xy(th, mp.scale_m, mp.coefficients)
+    x0, y0 = mapping.mapping_xy(th, mp0.scale_m, mp0.coefficients)
+    x1, y1 = mapping.mapping_xy(th, mp.scale_m, mp.coefficients)
     assert np.max(np.hypot(x1 - x0, y1 - y0)) < 5e-3
     assert abs(mp.area_error) < 1e-3
 
@@ -229,24 +231,24 @@ def test_unmappable_section_falls_back_with_a_warning_naming_it(caplog):
     (n_terms = 2) cannot reach its area coefficient; the mapping falls back, warns, stays finite."""
     z = np.array([0.0, 0.5, 2.0, 3.5, 5.0, 7.0, 9.0, 9.5, 12.0])
     y = np.array([0.0, 1.0, 1.34, 1.0, 0.5, 0.2, 0.1, 0.1, 1.0])
-    with caplog.at_level(logging.WARNING, logger="twostep.sections"):
-        mp = S.map_section(y, z, 9.5, n_terms=2, name="strip 99 (x = 175.00 m)")
+    with caplog.at_level(logging.WARNING, logger="twostep.mapping"):
+        mp = mapping.map_section(y, z, 9.5, n_terms=2, name="strip 99 (x = 175.00 m)")
     assert any("strip 99" in r.getMessage() for r in caplog.records)
     assert mp.kind == "lewis_clipped"
     assert mp.breadth_m == pytest.approx(0.2) and mp.draught_m == pytest.approx(9.5)
-    assert S.is_univalent(mp.scale_m, mp.coefficients)
-    out = S.heave_coefficients(mp.scale_m, mp.coefficients, np.linspace(0.05, 4, 30), rho_kg_m3=RHO)
+    assert mapping.is_univalent(mp.scale_m, mp.coefficients)
+    out = multipole.heave_coefficients(mp.scale_m, mp.coefficients, np.linspace(0.05, 4, 30), rho_kg_m3=RHO)
     assert all(np.all(np.isfinite(o)) for o in out)
     # the 4-term close fit of the same section is univalent and exact in area
-    mp4 = S.map_section(y, z, 9.5, n_terms=4)
+    mp4 = mapping.map_section(y, z, 9.5, n_terms=4)
     assert abs(mp4.area_error) < 0.01
 
 
 def test_bad_contour_is_an_error():
-    with pytest.raises(S.SectionError, match="centreline"):
-        S.map_section([0.5, 1.0], [0.0, 1.0], 0.5)
-    with pytest.raises(S.SectionError, match="non-decreasing"):
-        S.map_section([0.0, 1.0, 1.0], [0.0, 1.0, 0.5], 0.5)
+    with pytest.raises(mapping.SectionError, match="centreline"):
+        mapping.map_section([0.5, 1.0], [0.0, 1.0], 0.5)
+    with pytest.raises(mapping.SectionError, match="non-decreasing"):
+        mapping.map_section([0.0, 1.0, 1.0], [0.0, 1.0, 0.5], 0.5)
 
 
 # ------------------------------------------------------------------------------ impact added mass
@@ -260,7 +262,7 @@ def test_circle_immersed_to_any_depth_against_korotkin():
     radius = 2.0
     y, z = semicircle(radius, top=2 * radius, n=600)
     d = np.array([0.01, 0.1, 0.5, 1.0, 2.0, 3.0, 3.8])
-    _, m, _ = S.impact_added_mass(y, z, draughts_m=d, rho_kg_m3=RHO)
+    _, m, _ = impact.impact_added_mass(y, z, draughts_m=d, rho_kg_m3=RHO)
     err = np.abs(m / korotkin_circle(radius, d) - 1)
     # the panel method loses accuracy for very thin immersed shapes (d/R = 0.005: 1.2 %)
     assert np.all(err[d / radius >= 0.05] < 0.005) and np.all(err < 0.015), err
@@ -289,7 +291,7 @@ def test_wedge_entry_exact_value_von_karman_and_self_similarity(deadrise_deg):
     zz = np.linspace(0.0, 4.0, 30)
     y = zz / np.tan(beta)
     d = np.linspace(0.0, 4.0, 41)
-    breadth, m, dm = S.impact_added_mass(y, zz, draughts_m=d, rho_kg_m3=RHO)
+    breadth, m, dm = impact.impact_added_mass(y, zz, draughts_m=d, rho_kg_m3=RHO)
     c = d[1:] / np.tan(beta)
     assert breadth[1:] == pytest.approx(2 * c)
     ratio = m[1:] / (RHO * c**2)
@@ -311,13 +313,13 @@ def test_flat_bottom_entry_tends_to_von_karman():
     thickness adds mass: the rectangle a/b = 10 has 1.14, DNV-RP-C205 table; Korotkin ch. 2)."""
     y, z = bilge_section(12.7, 1.5, 15.4)
     d = np.array([0.05, 0.1, 0.2, 0.5, 1.0, 2.0])
-    breadth, m, _ = S.impact_added_mass(y, z, draughts_m=d, rho_kg_m3=RHO)
+    breadth, m, _ = impact.impact_added_mass(y, z, draughts_m=d, rho_kg_m3=RHO)
     vk = m / (0.5 * RHO * np.pi * (0.5 * breadth) ** 2)
     assert abs(vk[0] - 1) < 0.02  # d/c = 0.004; the panel error there is about 1 %
     assert np.all(np.diff(vk[1:]) > 0) and np.all(vk > 0.99)
     # the half-immersed rectangle 2c x d, c/d = 10 (double body a/b = 10): 1.14 +- 0.02
     yr, zr = rectangle(10.0, 3.0)
-    br, mr, _ = S.impact_added_mass(yr, zr, draughts_m=[0.0, 1.0], rho_kg_m3=RHO)
+    br, mr, _ = impact.impact_added_mass(yr, zr, draughts_m=[0.0, 1.0], rho_kg_m3=RHO)
     assert mr[1] / (0.5 * RHO * np.pi * 10.0**2) == pytest.approx(1.14, abs=0.02)
 
 
@@ -330,13 +332,13 @@ def test_impact_derivative_is_smooth_on_s175_bow_sections():
         c = con[con.strip == strip]
         y, z = c.half_breadth_m.to_numpy(), c.z_m.to_numpy()
         d = np.linspace(0.0, 15.4 - z.min(), 80)
-        _, m, dm = S.impact_added_mass(y, z, draughts_m=d, rho_kg_m3=RHO)
+        _, m, dm = impact.impact_added_mass(y, z, draughts_m=d, rho_kg_m3=RHO)
         assert np.all(np.isfinite(m)) and np.all(m[1:] > 0)
         jumps = np.abs(np.diff(dm[2:]))
         assert jumps.max() < 0.25 * np.abs(dm[2:]).max(), strip
         # refining the table does not change m: the method is continuous in d
         d2 = np.linspace(0.0, d[-1], 159)
-        _, m2, _ = S.impact_added_mass(y, z, draughts_m=d2, rho_kg_m3=RHO)
+        _, m2, _ = impact.impact_added_mass(y, z, draughts_m=d2, rho_kg_m3=RHO)
         assert np.allclose(m2[::2], m, rtol=1e-12)
 
 
@@ -354,21 +356,22 @@ def test_run_on_a_synthetic_hull(tmp_path):
     for strip, (y, z) in shapes.items():
         x = 10.0 * strip
         rows.append(pd.DataFrame({"strip": strip, "x_m": x, "z_m": z, "half_breadth_m": y, "extended": 0}))
-        yi, zi = S.immersed_contour(y, z, draught)
+        yi, zi = mapping.immersed_contour(y, z, draught)
         secs.append({
             "strip": strip, "x_m": x, "x_aft_m": x - 5, "x_fore_m": x + 5, "keel_z_m": z.min(),
             "breadth_m": 2 * yi[-1] if yi.size else 0.0, "draught_m": max(draught - z.min(), 0.0),
-            "area_m2": 2 * S.half_area(yi, zi), "deck_breadth_m": 2 * y[-1],
+            "area_m2": 2 * mapping.half_area(yi, zi), "deck_breadth_m": 2 * y[-1],
         })
-    paths = {k: tmp_path / f"{k}.csv" for k in ("sections", "contours", "coefficients", "impact")}
-    io.write_table(pd.DataFrame(secs)[io.columns("sections")], paths["sections"], "sections")
-    io.write_table(pd.concat(rows)[io.columns("contours")], paths["contours"], "contours")
-    hydro = {"mapping_terms": 4, "omega_min_rad_s": 0.1, "omega_max_rad_s": 4.0, "n_omega": 100, "n_impact_draughts": 20}
-    ship = {"draught_m": draught, "depth_m": depth, "water_density_kg_m3": RHO, "length_m": 30.0, "breadth_m": 6.0}
-    S.run({"sections": paths["sections"], "contours": paths["contours"]},
-          {"coefficients": paths["coefficients"], "impact": paths["impact"]}, hydro=hydro, ship=ship)
-    coef = io.read_table(paths["coefficients"], "sectional_coefficients")
-    imp = io.read_table(paths["impact"], "impact_added_mass")
+    paths = Paths(tmp_path)
+    io.write_table(pd.DataFrame(secs)[io.columns("sections")], paths.output("sections"), "sections")
+    io.write_table(pd.concat(rows)[io.columns("contours")], paths.output("contours"), "contours")
+    params = {
+        "hydro": {"mapping_terms": 4, "omega_min_rad_s": 0.1, "omega_max_rad_s": 4.0, "n_omega": 100, "n_impact_draughts": 20},
+        "ship": {"draught_m": draught, "depth_m": depth, "water_density_kg_m3": RHO},
+    }
+    run_stage("hydro", params, paths, {})
+    coef = io.read_frame(paths.output("sectional_coefficients"), "sectional_coefficients")
+    imp = io.read_frame(paths.output("impact_added_mass"), "impact_added_mass")
     assert list(coef.columns) == io.columns("sectional_coefficients")
     assert list(imp.columns) == io.columns("impact_added_mass")
     assert len(coef) == 3 * 100 and len(imp) == 3 * 20
@@ -383,3 +386,7 @@ def test_run_on_a_synthetic_hull(tmp_path):
     half = imp[(imp.strip == 2)]
     m_half = np.interp(2.0, half.draught_m, half.m_inf_kg_m)
     assert m_half == pytest.approx(0.5 * RHO * np.pi * 4.0, rel=0.01)
+    # the figures of the hydro stage draw from these tables
+    run_stage("plot_hydro", {"ship": {"length_m": 22.0, "water_density_kg_m3": RHO}}, paths, {})
+    for fig in ("hydro_coefficients", "impact_added_mass"):
+        assert (tmp_path / "results" / "figures" / f"{fig}.png").stat().st_size > 0

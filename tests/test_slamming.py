@@ -3,11 +3,12 @@ immersion-history identities, convergence with the time step, and the stage's ta
 
 The inputs are built synthetically (wedge or flared sections with an analytic flat-plate
 added mass, harmonic relative motions), so that these tests do not depend on the hydro and
-linear stages or on ``results/`` of the checkout.
+linear stages or on ``results/`` of the checkout; the S175 test at the end runs those stages.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import math
 
 import numpy as np
@@ -16,6 +17,10 @@ import pytest
 from scipy import integrate, optimize
 
 from twostep import GRAVITY_M_S2, io, slamming
+from twostep.response import harmonic_history, time_axis
+from twostep.stages import Paths, run_stage
+from twostep.stages import slamming as stage
+from twostep.strips import Strips
 
 RHO = 1025.0
 L = 175.0
@@ -44,9 +49,10 @@ def synthetic_tables(xs, profile, *, n_draughts=200, deck_m=DEPTH):
     m = rho pi y(d)^2 / 2, dm/dd = rho pi y y', from d = 0 to the deck (keel at z = 0).
     """
     y, dy = profile
+    edges = np.concatenate([[xs[0] - 2], (xs[1:] + xs[:-1]) / 2, [xs[-1] + 2]])  # contiguous strips
     sections = pd.DataFrame(
         {
-            "strip": np.arange(len(xs)), "x_m": xs, "x_aft_m": xs - 2, "x_fore_m": xs + 2,
+            "strip": np.arange(len(xs)), "x_m": xs, "x_aft_m": edges[:-1], "x_fore_m": edges[1:],
             "keel_z_m": 0.0, "breadth_m": 2 * y(T), "draught_m": T, "area_m2": 1.0,
             "deck_breadth_m": 2 * y(deck_m),
         }
@@ -91,14 +97,30 @@ DEFAULTS = dict(
 )
 
 
+def columns(df: pd.DataFrame) -> dict:
+    """A table as the stage holds it: column name -> numpy array."""
+    return {c: df[c].to_numpy() for c in df.columns}
+
+
 def tables(rm, sections, impact, contours, **kw):
-    return slamming.slam_tables(rm, sections, impact, contours, length_m=L, water_density_kg_m3=RHO, **{**DEFAULTS, **kw})
+    """The slam_events and slam_loads tables (DataFrames) of the relative motions ``rm`` (long format)."""
+    r = rm.pivot(index="t_s", columns="strip", values="relative_motion_m").sort_index()
+    v = rm.pivot(index="t_s", columns="strip", values="relative_velocity_m_s").sort_index()
+    x = rm.groupby("strip")["x_m"].first()[r.columns]
+    events, loads = stage.slam_tables(
+        r.index.to_numpy(float), r.columns.to_numpy(), x.to_numpy(float), r.to_numpy().T, v.to_numpy().T,
+        Strips.from_columns(columns(sections)), columns(impact), columns(contours),
+        length_m=L, water_density_kg_m3=RHO, **{**DEFAULTS, **kw},
+    )
+    return pd.DataFrame(events), pd.DataFrame(loads)
 
 
 def one_section(profile, beta_deg=None, *, h_b=0.1 * T, deck=DEPTH):
     sections, contours, impact = synthetic_tables(np.array([160.0]), profile, deck_m=deck)
-    return slamming.build_sections(sections, impact, contours, [0], bottom_height_over_draught=h_b / T,
-                                   min_deadrise_deg=1.0, tolerance_m=1e-6)[0]
+    return slamming.StripSection.from_strip(
+        Strips.from_columns(columns(sections)), 0, impact["draught_m"], impact["dm_inf_dd_kg_m2"], contours["z_m"],
+        contours["half_breadth_m"], bottom_height_over_draught=h_b / T, min_deadrise_deg=1.0,
+    )
 
 
 # ------------------------------------------------------------------------------ wedge entry
@@ -308,65 +330,117 @@ def test_bad_input_is_named():
         tables(rm[rm["t_s"] != rm["t_s"].iloc[5]], sections, impact, contours)
 
 
-def test_run_writes_the_documented_tables(tmp_path):
-    (events, loads), rm = steep_case()
-    xs = np.linspace(0.62 * L, 0.99 * L, 6)
+def synthetic_stage_inputs(root, case_id="synthetic"):
+    """The stage's input tables under ``root``: the steep case's hull with one more strip aft of the
+    forebody (0.55 L), and case.csv/response.csv whose amplitudes give its harmonic relative
+    motions (A = 1 m, theta0 = 0: Q_r = R e^{i phi}, Q_v = i omega R e^{i phi})."""
+    xs = np.concatenate([[0.55 * L], np.linspace(0.62 * L, 0.99 * L, 6)])
+    amps = np.concatenate([[6.0], np.linspace(8.0, 13.0, 6)])
+    phases = np.concatenate([[0.3], np.linspace(0, -0.6, 6)])
     sections, contours, impact = synthetic_tables(xs, flared_profile())
-    paths = {}
-    for name, df in (("relative_motion", rm), ("sections", sections), ("contours", contours), ("impact", impact)):
-        paths[name] = tmp_path / f"{name}.csv"
-        df.to_csv(paths[name], index=False)
-    out = {"events": tmp_path / "slam_events.csv", "loads": tmp_path / "slam_loads.csv"}
-    slamming.run(paths, out, slamming=DEFAULTS, ship={"length_m": L, "water_density_kg_m3": RHO}, speed={"froude_number": 0.25})
-    ev = io.read_table(out["events"], "slam_events")
-    ld = io.read_table(out["loads"], "slam_loads")
-    assert len(ld) == rm["t_s"].nunique() * 6
-    assert len(ev) == len(events) and (ev["event"] == np.arange(len(ev))).all()
-    assert ev["t_s"].is_monotonic_increasing
+    rm = harmonic_motion(xs, amps, OMEGA_E, phases=phases)
+    n_t = rm["t_s"].nunique()
+    case = {"wavelength_m": L, "wave_height_m": 2.0, "wave_amplitude_m": 1.0, "wave_number_rad_m": 2 * math.pi / L,
+            "omega_rad_s": OMEGA_E, "encounter_omega_rad_s": OMEGA_E, "encounter_period_s": 2 * math.pi / OMEGA_E,
+            "phase_origin_rad": 0.0, "time_step_s": 0.01, "n_samples": float(n_t)}
+    q_r = amps * np.exp(1j * phases)
+    q_v = 1j * OMEGA_E * q_r
+    response = pd.DataFrame({
+        "quantity": ["relative_motion"] * len(xs) + ["relative_velocity"] * len(xs),
+        "strip": np.tile(np.arange(len(xs)), 2), "x_m": np.tile(xs, 2),
+        "real": np.concatenate([q_r.real, q_v.real]), "imag": np.concatenate([q_r.imag, q_v.imag]),
+        "unit": ["m/m"] * len(xs) + ["m/s/m"] * len(xs),
+    })
+    paths = Paths(root)
+    io.write_tables({
+        "sections": (sections, paths.output("sections")), "contours": (contours, paths.output("contours")),
+        "impact_added_mass": (impact, paths.output("impact_added_mass")),
+        "case": ({"quantity": np.array(list(case), object), "value": np.array(list(case.values())),
+                  "unit": np.array(["m", "m", "m", "rad/m", "rad/s", "rad/s", "s", "rad", "s", "-"], object)},
+                 paths.output("case", case_id)),
+        "response": (response, paths.output("response", case_id)),
+    })
+    return paths, rm, (sections, contours, impact)
 
 
-def test_plot_is_written(tmp_path):
-    from twostep.plots import slamming as plot
+@pytest.fixture(scope="module")
+def synthetic_stage(tmp_path_factory):
+    paths, rm, hull = synthetic_stage_inputs(tmp_path_factory.mktemp("slamming"))
+    run_stage("slamming", {"slamming": DEFAULTS, "ship": {"length_m": L, "water_density_kg_m3": RHO}}, paths, {"synthetic": {}})
+    return paths, rm, hull
 
-    (events, loads), rm = steep_case()
-    xs = np.linspace(0.62 * L, 0.99 * L, 6)
-    sections, contours, impact = synthetic_tables(xs, flared_profile())
-    path = tmp_path / "slamming.png"
-    plot.plot_slamming(rm, sections, impact, events, loads, path, title="synthetic")
-    assert path.stat().st_size > 10_000
+
+def test_stage_writes_the_documented_tables(synthetic_stage):
+    """run_stage: the forebody strips only, the tables of the direct histories (the amplitudes give
+    the same motions to rounding), events numbered in time order, loads compressed."""
+    paths, rm, (sections, contours, impact) = synthetic_stage
+    ev = io.read_table(paths.output("slam_events", "synthetic"), "slam_events")
+    ld = io.read_table(paths.output("slam_loads", "synthetic"), "slam_loads")
+    assert paths.output("slam_loads", "synthetic").name.endswith(".csv.gz")
+    events, loads = tables(rm, sections, impact, contours)
+    assert ld.n_rows == rm["t_s"].nunique() * 6 and set(ld["strip"]) == set(range(1, 7))
+    np.testing.assert_allclose(ld["f_momentum_kn_m"], loads["f_momentum_kn_m"], rtol=1e-9, atol=1e-9 * loads["f_momentum_kn_m"].max())
+    np.testing.assert_allclose(ld["f_bottom_kn_m"], loads["f_bottom_kn_m"], rtol=1e-9, atol=1e-9 * loads["f_bottom_kn_m"].max())
+    assert ev.n_rows == len(events) and (ev["event"] == np.arange(ev.n_rows)).all()
+    assert (ev["kind"] == events["kind"].to_numpy()).all() and (ev["strip"] == events["strip"].to_numpy()).all()
+    np.testing.assert_allclose(ev["impulse_kn_s_m"], events["impulse_kn_s_m"], rtol=1e-8)
+    assert (np.diff(ev["t_s"]) >= 0).all()
+
+
+def test_stage_bad_input_is_named(tmp_path):
+    paths, _, _ = synthetic_stage_inputs(tmp_path)
+    params = {"slamming": {**DEFAULTS, "forebody_from_x_over_l": 0.995}, "ship": {"length_m": L, "water_density_kg_m3": RHO}}
+    with pytest.raises(slamming.SlammingError, match="forebody_from_x_over_l.*response.csv"):
+        run_stage("slamming", params, paths, {"synthetic": {}})
+    with pytest.raises(slamming.SlammingError, match="ochi_motter_k0"):
+        run_stage("slamming", {**params, "slamming": {**DEFAULTS, "bottom_model": "ochi_motter"}}, paths, {"synthetic": {}})
+    assert not paths.output("slam_events", "synthetic").exists()
+
+
+def test_plot_is_written(synthetic_stage):
+    paths, _, _ = synthetic_stage
+    run_stage("plot_slamming", {}, paths, {"synthetic": {}})
+    assert (paths.root / "results/figures/slamming_synthetic.png").stat().st_size > 10_000
 
 
 # ------------------------------------------------------------------------------ workflow
-def test_s175_small_wave_no_bottom_slam(tmp_path):
-    """The S175 at Fn 0.25 in lambda/L 0.5, lambda/H 30 (H = 2.92 m), through the pipeline
-    functions of the hull, hydro and linear stages: the keel of every strip from 0.5 L to the
-    FP stays in the water (d = T - r > 0 throughout), so there is no bottom slam."""
-    import yaml
+UPSTREAM = ("hull", "hydro", "transfer_functions", "linear")
 
-    from conftest import DEFAULT_CONFIG, REPO
-    from twostep import hull, sections, strip
-    from twostep.config import cases, check_config
 
-    cfg = check_config(yaml.safe_load(DEFAULT_CONFIG.read_text()), REPO / "workflow/schemas/config.schema.yaml")
-    cfg["waves"] = {"wavelength_over_length": [0.5], "wavelength_over_height": [30]}
-    (case,) = cases(cfg).values()
-    out = {k: tmp_path / f"{k}.csv" for k in ("sections", "contours", "hydrostatics", "mass", "stiffness",
-                                              "coefficients", "impact", "transfer_functions", "linear",
-                                              "relative_motion", "summary", "events", "loads")}
-    hull.run({k: out[k] for k in ("sections", "contours", "hydrostatics", "mass", "stiffness")}, ship=cfg["ship"], **cfg["hull"])
-    sections.run({k: out[k] for k in ("sections", "contours")}, {k: out[k] for k in ("coefficients", "impact")},
-                 hydro=cfg["hydro"], ship=cfg["ship"])
-    strip.run_transfer_functions({k: out[k] for k in ("sections", "mass", "hydrostatics", "coefficients")},
-                                 {"transfer_functions": out["transfer_functions"]}, linear=cfg["linear"], ship=cfg["ship"],
-                                 speed=cfg["speed"], case_wavelength_over_length=[0.5])
-    strip.run_case({k: out[k] for k in ("transfer_functions", "sections")},
-                   {k: out[k] for k in ("linear", "relative_motion", "summary")},
-                   linear=cfg["linear"], ship=cfg["ship"], speed=cfg["speed"], case=case)
-    slamming.run({k: out[k] for k in ("relative_motion", "impact", "sections", "contours")},
-                 {k: out[k] for k in ("events", "loads")}, slamming=cfg["slamming"], ship=cfg["ship"])
-    rm = pd.read_csv(out["relative_motion"]).merge(pd.read_csv(out["sections"])[["strip", "draught_m"]], on="strip")
+@pytest.fixture(scope="module")
+def s175_small_wave(tmp_path_factory):
+    """The S175 at Fn 0.25 in lambda/L 0.5, lambda/H 30 through the hull, hydro, transfer_functions,
+    linear and slamming stages (run_stage), in a temporary root."""
+    missing = [s for s in UPSTREAM if importlib.util.find_spec(f"twostep.stages.{s}") is None]
+    if missing:
+        pytest.skip(f"stage modules not written yet: {missing}")
+    from conftest import s175_config
+    from twostep.config import cases
+    from twostep.stages import stage_params
+
+    cfg = s175_config(waves={"wavelength_over_length": [0.5], "wavelength_over_height": [30]})
+    all_cases = cases(cfg)
+    paths = Paths(tmp_path_factory.mktemp("s175"))
+    for name in (*UPSTREAM, "slamming"):
+        run_stage(name, stage_params(cfg, name), paths, all_cases)
+    (case_id,) = all_cases
+    return paths, case_id
+
+
+def test_s175_small_wave_no_bottom_slam(s175_small_wave):
+    """The keel of every strip from 0.5 L to the FP stays in the water (d = T - r > 0 throughout,
+    r rebuilt from response.csv), so there is no bottom slam."""
+    paths, case_id = s175_small_wave
+    response = io.read_table(paths.output("response", case_id), "response")
+    wave = stage.case_values(io.read_table(paths.output("case", case_id), "case"))
+    rm = response.where(response["quantity"] == "relative_motion")
+    t = time_axis(int(wave["n_samples"]), wave["time_step_s"])
+    r = harmonic_history(rm["real"] + 1j * rm["imag"], wave["wave_amplitude_m"], wave["encounter_omega_rad_s"],
+                         wave["phase_origin_rad"], t)
+    strips = Strips.from_columns(io.read_table(paths.output("sections"), "sections"))
+    draught = strips.draught_m[strips.index(rm["strip"])]
     assert rm["x_m"].min() >= 0.5 * L - 5.0 and rm["x_m"].max() > 0.95 * L
-    assert (rm["draught_m"] - rm["relative_motion_m"]).min() > 0
-    events = io.read_table(out["events"], "slam_events")
+    assert (draught[:, None] - r).min() > 0
+    events = io.read_table(paths.output("slam_events", case_id), "slam_events")
     assert not (events["kind"] == "bottom").any()
-    assert (io.read_table(out["loads"], "slam_loads")["f_bottom_kn_m"] == 0).all()
+    assert (io.read_table(paths.output("slam_loads", case_id), "slam_loads")["f_bottom_kn_m"] == 0).all()

@@ -1,4 +1,5 @@
-"""Tests of the linear strip theory (twostep.strip, twostep.waves).
+"""Tests of the linear strip theory (twostep.strip, twostep.waves), the case response
+(twostep.response) and the transfer_functions and linear stages.
 
 References used below:
 - METHODS.md §2.2-2.3 coefficient tables, re-derived for this module (Gerritsma & Beukelman 1967,
@@ -21,7 +22,12 @@ import pytest
 
 from twostep import GRAVITY_M_S2 as G
 from twostep import config as tconfig
-from twostep import io, strip, waves
+from twostep import io, response, strip, waves
+from twostep.quantities import ITEMS, STATIONS
+from twostep.stages import Paths, run_stage
+from twostep.stages import linear as linear_stage
+from twostep.stages import transfer_functions as tf_stage
+from twostep.strips import Strips
 
 RHO = 1025.0
 FORMS = ["relative_motion", "stf"]
@@ -69,7 +75,7 @@ def wigley_tables(n=40, L=100.0, B=10.0, T=6.25, k_yy=0.25, n_omega=240, omega_m
 @pytest.fixture(scope="module")
 def wigley():
     sec, mass, coef = wigley_tables()
-    return strip.strip_hull(sec, mass, coef, length_m=100.0, water_density_kg_m3=RHO)
+    return strip.strip_hull(Strips.from_columns(sec), mass, coef, length_m=100.0, water_density_kg_m3=RHO)
 
 
 def speed(fn, L=100.0):
@@ -255,8 +261,10 @@ def test_bending_moment_sign_hogging_positive():
     area = np.full(n, 50.0)
     w = RHO * G * 50.0
     m = np.where(np.abs(x - L / 2) < L / 4, 2 * RHO * 50.0, 0.0)
-    hull = strip.StripHull(x, edges[:-1], edges[1:], np.full(n, 10.0), area, m, np.array([0.1, 1.0]),
-                           np.zeros((2, n)), np.zeros((2, n)), L, RHO)
+    zero = np.zeros(n)
+    strips = Strips(np.arange(n), x, edges[:-1], edges[1:], zero, np.full(n, 10.0), np.full(n, 5.0), area,
+                    np.full(n, 10.0))
+    hull = strip.StripHull(strips, m, np.array([0.1, 1.0]), np.zeros((2, n)), np.zeros((2, n)), L, RHO)
     msw = strip.still_water_bending_moment(hull, [L / 2, 0.0, L])
     np.testing.assert_allclose(msw[0], -w * L**2 / 16, rtol=1e-12)
     assert abs(msw[1]) < 1e-6 * abs(msw[0]) and abs(msw[2]) < 1e-6 * abs(msw[0])
@@ -265,23 +273,30 @@ def test_bending_moment_sign_hogging_positive():
 # --------------------------------------------------------------------------- case tables
 def _case_response(wigley, height=2.0, ratio=1.0, fn=0.2):
     L = wigley.length_m
-    ship = {"length_m": L}
-    spd = {"froude_number": fn}
     lam = ratio * L
     sol = strip.solve(wigley, [lam], speed_m_s=speed(fn, L))
-    tf = strip.transfer_function_table(sol)
-    case = {"wavelength_over_length": ratio, "height_m": height, "wavelength_m": lam}
-    return strip.case_response(tf, case=case, ship=ship, speed=spd), sol
+    tf = tf_stage.transfer_function_table(sol)
+    resp = response.case_response(tf, wavelength_over_length=ratio, height_m=height, length_m=L,
+                                  speed_m_s=speed(fn, L))
+    return resp, sol
+
+
+def _case_tables(resp, *, n_periods, time_step_s, strip_x_m, strip_ids):
+    """The linear stage's linear, relative_motion and summary_linear columns of a case response."""
+    t = response.time_axis(response.sample_count(resp.omega_e_rad_s, n_periods, time_step_s), time_step_s)
+    ids, xs = linear_stage.bow_strips(strip_ids, strip_x_m, resp.length_m)
+    return (linear_stage.linear_table(resp, t), linear_stage.strip_histories(resp, ids, xs, t),
+            linear_stage.summary_table(resp))
 
 
 def test_time_histories_scale_exactly_with_wave_height(wigley):
     r1, _ = _case_response(wigley, height=2.0)
     r2, _ = _case_response(wigley, height=5.0)
     kw = dict(n_periods=10, time_step_s=0.05, strip_x_m=wigley.x_m, strip_ids=np.arange(wigley.x_m.size))
-    t1 = strip.case_tables(r1, **kw)
-    t2 = strip.case_tables(r2, **kw)
+    t1 = _case_tables(r1, **kw)
+    t2 = _case_tables(r2, **kw)
     for a, b in zip(t1[:2], t2[:2]):
-        for col in a.columns:
+        for col in a:
             if col in ("t_s", "strip", "x_m"):
                 np.testing.assert_array_equal(a[col], b[col])
             else:
@@ -291,29 +306,30 @@ def test_time_histories_scale_exactly_with_wave_height(wigley):
 
 def test_time_origin_and_double_amplitudes(wigley):
     resp, sol = _case_response(wigley, height=3.0)
-    lin, rel, summary = strip.case_tables(resp, n_periods=10, time_step_s=0.01, strip_x_m=wigley.x_m,
-                                          strip_ids=np.arange(wigley.x_m.size))
+    lin, rel, summary = _case_tables(resp, n_periods=10, time_step_s=0.01, strip_x_m=wigley.x_m,
+                                     strip_ids=np.arange(wigley.x_m.size))
     te = 2 * np.pi / resp.omega_e_rad_s
-    assert lin["t_s"].iloc[-1] >= 10 * te - 0.01 - 1e-9
-    p = lin["pitch_deg"].to_numpy()
+    assert lin["t_s"][-1] >= 10 * te - 0.01 - 1e-9
+    p = lin["pitch_deg"]
     amp = p.max()
     assert abs(p[0]) < 1e-9 * amp and p[1] < 0  # zero crossing bow-up: pitch decreasing
-    da = summary.set_index("item")["linear"]
+    da = dict(zip(summary["item"], summary["linear"]))
+    assert list(da) == list(ITEMS) and list(summary["unit"]) == list(ITEMS.values())
     rel_tol = (resp.omega_e_rad_s * 0.01) ** 2
     assert abs((p.max() - p.min()) / da["PITCH"] - 1) < rel_tol
     for col, item in [("relative_motion_fp_m", "RwFP"), ("relative_motion_ap_m", "RwAP"),
                       ("acceleration_fp_m_s2", "VaFP"), ("acceleration_ap_m_s2", "VaAP"),
                       ("vbm_ss5_knm", "VBM5"), ("vbm_ss2_knm", "VBM2"), ("vbm_ss75_knm", "VBM7.5")]:
-        v = lin[col].to_numpy()
+        v = lin[col]
         assert abs((v.max() - v.min()) / da[item] - 1) < rel_tol, col
     # wave at the AP: zeta(0, t) = A cos(omega_e t + theta0); relative motion = s - zeta
-    heave = lin["heave_m"].to_numpy()
-    s_fp_hist = heave - np.radians(lin["pitch_deg"].to_numpy()) * (wigley.length_m - wigley.x_g_m)
+    heave = lin["heave_m"]
+    s_fp_hist = heave - np.radians(lin["pitch_deg"]) * (wigley.length_m - wigley.x_g_m)
     np.testing.assert_allclose(lin["relative_motion_fp_m"], s_fp_hist - lin["wave_fp_m"], atol=1e-9)
     # the acceleration is the second time derivative of the displacement
     dt = 0.01
     acc_fd = np.gradient(np.gradient(s_fp_hist, dt), dt)[5:-5]
-    np.testing.assert_allclose(lin["acceleration_fp_m_s2"].to_numpy()[5:-5], acc_fd, atol=1e-3 * np.abs(acc_fd).max())
+    np.testing.assert_allclose(lin["acceleration_fp_m_s2"][5:-5], acc_fd, atol=1e-3 * np.abs(acc_fd).max())
 
 
 def test_relative_velocity_is_the_substantial_derivative(wigley):
@@ -321,7 +337,7 @@ def test_relative_velocity_is_the_substantial_derivative(wigley):
     resp, _ = _case_response(wigley, height=2.0, ratio=0.8)
     A = 1.0
     x, t, h = 80.0, 3.0, 1e-4
-    th0 = strip.phase_origin(resp.pitch)
+    th0 = response.phase_origin(resp.pitch)
 
     def r(xx, tt):
         return np.real(resp.relative_motion(xx) * A * np.exp(1j * (resp.omega_e_rad_s * tt + th0)))
@@ -331,46 +347,112 @@ def test_relative_velocity_is_the_substantial_derivative(wigley):
     assert abs(fd - an) < 1e-6 * max(1.0, abs(an))
 
 
-# --------------------------------------------------------------------------- stage functions
-def test_run_functions_on_a_synthetic_hull(tmp_path):
-    sec, mass, coef = wigley_tables(n=20, L=100.0, n_omega=120, omega_max=8.0)
-    for name, df in [("sections", sec), ("mass", mass), ("coefficients", coef)]:
-        df.to_csv(tmp_path / f"{name}.csv", index=False)
-    pd.DataFrame({"quantity": ["displacement", "gm_l"], "value": [RHO * np.sum(sec.area_m2 * 5.0), 120.0],
-                  "unit": ["kg", "m"]}).to_csv(tmp_path / "hydrostatics.csv", index=False)
-    ship = {"length_m": 100.0, "water_density_kg_m3": RHO, "pitch_gyradius_over_length": 0.25}
-    spd = {"froude_number": 0.2}
-    linear = dict(formulation="relative_motion", smith_correction=False, wavelength_over_length_min=0.3,
-                  wavelength_over_length_max=3.0, n_wavelengths=60, time_step_s=0.05, n_periods=10)
-    inputs = {k: tmp_path / f"{k}.csv" for k in ("sections", "mass", "coefficients", "hydrostatics")}
-    out_tf = tmp_path / "linear" / "transfer_functions.csv"
-    strip.run_transfer_functions(inputs, {"transfer_functions": out_tf}, linear=linear, ship=ship,
-                                 speed=spd, case_wavelength_over_length=[0.5, 1.0, 1.234])
-    tf = io.read_table(out_tf, "transfer_functions")
+# --------------------------------------------------------------------------- stages
+def _synthetic_inputs(root, n=20):
+    """The hull and hydro tables of a synthetic Wigley hull under ``root``, as the stages lay them out."""
+    sec, mass, coef = wigley_tables(n=n, L=100.0, n_omega=120, omega_max=8.0)
+    hydrostatics = pd.DataFrame({"quantity": ["displacement", "gm_l"], "value": [RHO * np.sum(sec.area_m2 * 5.0), 120.0],
+                                 "unit": ["kg", "m"]})
+    paths = Paths(root)
+    io.write_tables({"sections": (sec, paths.output("sections")), "mass": (mass, paths.output("mass")),
+                     "sectional_coefficients": (coef, paths.output("sectional_coefficients")),
+                     "hydrostatics": (hydrostatics, paths.output("hydrostatics"))})
+    return paths
+
+
+TF_PARAMS = {  # the transfer_functions stage's parameters (stage_params) for the synthetic hull
+    "linear": dict(formulation="relative_motion", smith_correction=False, wavelength_over_length_min=0.3,
+                   wavelength_over_length_max=3.0, n_wavelengths=60),
+    "ship": {"length_m": 100.0, "water_density_kg_m3": RHO, "pitch_gyradius_over_length": 0.25},
+    "speed": {"froude_number": 0.2},
+    "waves": {"wavelength_over_length": [0.5, 1.0, 1.234]},
+}
+LINEAR_PARAMS = {"linear": {"time_step_s": 0.05, "n_periods": 10}, "ship": {"length_m": 100.0},
+                 "speed": {"froude_number": 0.2}, "output": {"strip_histories": True}}
+
+
+def _one_case(ratio=1.234, wh=25):
+    cfg = {"ship": {"length_m": 100.0}, "waves": {"wavelength_over_length": [ratio], "wavelength_over_height": [wh]}}
+    return tconfig.cases(cfg)
+
+
+@pytest.fixture(scope="module")
+def synthetic_run(tmp_path_factory):
+    """transfer_functions and linear (with the strip histories) on a synthetic hull, through run_stage."""
+    paths = _synthetic_inputs(tmp_path_factory.mktemp("synthetic"))
+    run_stage("transfer_functions", TF_PARAMS, paths, {})
+    cases = _one_case()
+    run_stage("linear", LINEAR_PARAMS, paths, cases)
+    (cid,) = cases
+    return paths, cid
+
+
+def test_transfer_functions_stage_on_a_synthetic_hull(synthetic_run):
+    tf = io.read_table(synthetic_run[0].output("transfer_functions"), "transfer_functions")
     ratios = np.unique(tf["wavelength_over_length"])
     assert ratios.size == 63 and 1.234 in ratios.tolist()
     assert set(tf["quantity"]) == set(strip.UNITS)
-    bm = tf[tf["quantity"] == "bending_moment"]
-    for f in (0.2, 0.5, 0.75):
-        assert np.any(np.isclose(bm["x_m"], f * 100.0))
-    cfg = {"ship": ship, "waves": {"wavelength_over_length": [1.234], "wavelength_over_height": [25]}}
-    ((cid, case),) = tconfig.cases(cfg).items()
-    outs = {k: tmp_path / "cases" / cid / f"{k}.csv" for k in ("linear", "relative_motion", "summary")}
-    strip.run_case({"transfer_functions": out_tf, "sections": inputs["sections"]}, outs, linear=linear,
-                   ship=ship, speed=spd, case=case)
-    lin = io.read_table(outs["linear"], "linear")
-    rel = io.read_table(outs["relative_motion"], "relative_motion")
-    summ = io.read_table(outs["summary"], "summary_linear")
-    assert list(summ["item"]) == ["PITCH", "RwFP", "RwAP", "VaFP", "VaAP", "VBM7.5", "VBM5", "VBM2"]
-    assert rel["x_m"].min() >= 50.0 and rel["strip"].nunique() == 10
+    bm = tf["x_m"][tf["quantity"] == "bending_moment"]
+    assert all(np.any(np.isclose(bm, f * 100.0)) for f in STATIONS.values())
+
+
+def test_linear_stage_on_a_synthetic_hull(synthetic_run):
+    paths, cid = synthetic_run
+    lin = io.read_table(paths.output("linear", cid), "linear")
+    rel = io.read_table(paths.output("relative_motion", cid), "relative_motion")
+    summ = io.read_table(paths.output("summary_linear", cid), "summary_linear")
+    case = io.read_table(paths.output("case", cid), "case")
+    assert list(summ["item"]) == list(ITEMS)
+    assert rel["x_m"].min() >= 50.0 and np.unique(rel["strip"]).size == 10
     assert np.all(np.diff(lin["t_s"]) > 0)
+    val = dict(zip(case["quantity"], case["value"]))
+    assert int(val["n_samples"]) == lin["t_s"].size
+    assert val["wave_amplitude_m"] == val["wave_height_m"] / 2 == _one_case()[cid]["height_m"] / 2
+    np.testing.assert_allclose(val["encounter_period_s"], 2 * np.pi / val["encounter_omega_rad_s"], rtol=1e-15)
     # the relative motion file agrees with linear.csv at the strip nearest the FP
-    last = rel[rel["strip"] == rel["strip"].max()]
-    np.testing.assert_allclose(last["t_s"].to_numpy(), lin["t_s"].to_numpy())
-    # a case wavelength missing from the table is a clear error
+    last = rel["strip"] == rel["strip"].max()
+    np.testing.assert_allclose(rel["t_s"][last], lin["t_s"])
+
+
+def test_response_rebuilds_the_histories(synthetic_run):
+    """response.csv + case.csv give the strip histories and the VBM of linear.csv (tables rounded to their digits)."""
+    paths, cid = synthetic_run
+    case = io.read_table(paths.output("case", cid), "case")
+    val = dict(zip(case["quantity"], case["value"]))
+    resp = io.read_table(paths.output("response", cid), "response")
+    t = response.time_axis(int(val["n_samples"]), val["time_step_s"])
+
+    def hist(quantity, x=None):
+        m = (resp["quantity"] == quantity) & (True if x is None else np.isclose(resp["x_m"], x))
+        q = resp["real"][m] + 1j * resp["imag"][m]
+        return m, response.harmonic_history(q, val["wave_amplitude_m"], val["encounter_omega_rad_s"],
+                                            val["phase_origin_rad"], t)
+
+    rel = io.read_table(paths.output("relative_motion", cid), "relative_motion")
+    for quantity, col in (("relative_motion", "relative_motion_m"), ("relative_velocity", "relative_velocity_m_s")):
+        m, h = hist(quantity)
+        assert np.all(resp["strip"][m] >= 0)
+        np.testing.assert_array_equal(np.repeat(resp["strip"][m], t.size), rel["strip"])
+        np.testing.assert_array_equal(io.round_significant(h.ravel(), io.TABLES["relative_motion"].digits), rel[col])
+    lin = io.read_table(paths.output("linear", cid), "linear")
+    m, _ = hist("bending_moment")
+    assert np.all(resp["strip"][m] == -1) and np.all(np.diff(resp["x_m"][m]) > 0)
+    for name, key in (("SS2", "ss2"), ("SS5", "ss5"), ("SS7.5", "ss75")):
+        m, h = hist("bending_moment", STATIONS[name] * 100.0)
+        assert m.sum() == 1
+        np.testing.assert_array_equal(io.round_significant(h[0] / 1e3, io.TABLES["linear"].digits), lin[f"vbm_{key}_knm"])
+
+
+def test_linear_stage_without_strip_histories_and_with_a_missing_wavelength(synthetic_run, tmp_path):
+    paths, _ = synthetic_run
+    other = Paths(tmp_path, inputs={"transfer_functions": paths.root, "sections": paths.root})
+    params = dict(LINEAR_PARAMS, output={"strip_histories": False})
+    cases = _one_case()
+    run_stage("linear", params, other, cases)
+    (cid,) = cases
+    assert other.output("response", cid).exists() and not other.output("relative_motion", cid).exists()
     with pytest.raises(ValueError, match="case wavelength"):
-        strip.run_case({"transfer_functions": out_tf, "sections": inputs["sections"]}, outs, linear=linear,
-                       ship=ship, speed=spd, case=dict(case, wavelength_over_length=0.77))
+        run_stage("linear", params, other, _one_case(ratio=0.77))
 
 
 def test_bad_inputs_are_named(wigley):
@@ -379,9 +461,27 @@ def test_bad_inputs_are_named(wigley):
     with pytest.raises(ValueError, match="outside the frequency grid"):
         strip.solve(wigley, [1.0], speed_m_s=5.0)
     sec, mass, coef = wigley_tables(n=10)
+    strips = Strips.from_columns(sec)
+    with pytest.raises(ValueError, match="mass: no mass_kg_m for strip"):
+        strip.strip_hull(strips, mass[mass.strip != 4], coef, length_m=100.0, water_density_kg_m3=RHO)
+    with pytest.raises(ValueError, match="sectional_coefficients: a33_kg_m or b33_kg_m_s missing"):
+        strip.strip_hull(strips, mass, coef.iloc[1:], length_m=100.0, water_density_kg_m3=RHO)
     sec.loc[3, "x_aft_m"] += 0.5
     with pytest.raises(ValueError, match="contiguous"):
-        strip.strip_hull(sec, mass, coef, length_m=100.0, water_density_kg_m3=RHO)
+        Strips.from_columns(sec)
+
+
+def test_strip_hull_reads_the_long_coefficient_table(wigley):
+    """The (n_omega, n_strip) grids hold the table's values unchanged, whatever the row order."""
+    sec, mass, coef = wigley_tables()
+    shuffled = coef.sample(frac=1.0, random_state=1)
+    hull = strip.strip_hull(Strips.from_columns(sec), mass.iloc[::-1], shuffled, length_m=100.0,
+                            water_density_kg_m3=RHO)
+    np.testing.assert_array_equal(hull.a33_kg_m, wigley.a33_kg_m)
+    np.testing.assert_array_equal(hull.b33_kg_m_s, wigley.b33_kg_m_s)
+    np.testing.assert_array_equal(hull.mass_kg_m, wigley.mass_kg_m)
+    np.testing.assert_array_equal(hull.omega_rad_s, np.unique(coef["omega_rad_s"]))
+    np.testing.assert_array_equal(wigley.a33_kg_m, coef["a33_kg_m"].to_numpy().reshape(-1, 40))
 
 
 # --------------------------------------------------------------------------- S175 benchmark
@@ -396,6 +496,8 @@ def s175(tmp_path_factory):
 
     from conftest import Pipeline, s175_config
 
+    from twostep.stages import stage_params
+
     # the double amplitudes do not depend on the time step: a coarse one keeps the fixture fast
     cfg = s175_config(linear={"time_step_s": 0.2})
     base = Pipeline(tmp_path_factory.mktemp("s175"), cfg)
@@ -408,9 +510,9 @@ def s175(tmp_path_factory):
     for name, lin in variants.items():
         p = Pipeline(tmp_path_factory.mktemp(name), s175_config(linear={"time_step_s": 0.2, **lin}))
         shutil.copytree(base.root, p.root, dirs_exist_ok=True)
-        sol = p.transfer_functions()
+        p.transfer_functions()
         if name == "summaries":
-            out["sol"] = sol
+            out["sol"] = tf_stage.solution(stage_params(p.cfg, "transfer_functions"), p.paths)
         out[name] = {}
         for cid in cases:
             p.linear(cid)
@@ -525,31 +627,21 @@ def _wigley_offsets(path, B, L=3.0, d=0.1875, n=21):
 @pytest.fixture(scope="module")
 def wigley_models(tmp_path_factory):
     """Hull and hydro stages of the Wigley models III and IV, then the strip model (zero speed)."""
-    hull_mod = pytest.importorskip("twostep.hull")
-    sections_mod = pytest.importorskip("twostep.sections")
-    import yaml
-    from pathlib import Path
+    from conftest import Pipeline, default_config
 
-    root = Path(__file__).resolve().parents[1]
     d = tmp_path_factory.mktemp("wigley")
     out = {}
     for model, B in WIGLEY_BEAM.items():
         _wigley_offsets(d / f"offsets_{model}.csv", B)
-        cfg = yaml.safe_load((root / "config.yaml").read_text())
+        cfg = default_config()
         cfg["ship"].update(offsets_csv=str(d / f"offsets_{model}.csv"), length_m=3.0, breadth_m=B, draught_m=0.1875,
                            depth_m=0.3, kg_m=0.17, pitch_gyradius_over_length=0.25, water_density_kg_m3=1000.0)
         cfg["hull"].update(flare_extension="vertical")
         cfg["hydro"].update(omega_min_rad_s=1.0, omega_max_rad_s=9.0)
         cfg["speed"]["froude_number"] = 0.0
-        tconfig.check_config(cfg, root / "workflow" / "schemas" / "config.schema.yaml")
-        h = {k: str(d / model / f"{k}.csv") for k in ("sections", "contours", "hydrostatics", "mass", "stiffness")}
-        hull_mod.run(h, ship=cfg["ship"], **cfg["hull"])
-        coef = str(d / model / "coefficients.csv")
-        sections_mod.run({"sections": h["sections"], "contours": h["contours"]},
-                         {"coefficients": coef, "impact": str(d / model / "impact.csv")},
-                         hydro=cfg["hydro"], ship=cfg["ship"])
-        out[model], _ = strip.read_hull({"sections": h["sections"], "mass": h["mass"], "coefficients": coef},
-                                        cfg["ship"])
+        tconfig.check_config(cfg)
+        p = Pipeline(d / model, cfg).hull().hydro()
+        out[model] = tf_stage.read_strip_hull(p.paths, length_m=3.0, water_density_kg_m3=1000.0)
     return out
 
 
@@ -593,15 +685,15 @@ def test_wigley_zero_speed_against_journee_1992(wigley_models, model, quantity, 
 
 def test_transfer_function_lookup_and_interpolation(wigley):
     sol = strip.solve(wigley, [100.0, 150.0], speed_m_s=speed(0.2))
-    tf = strip.transfer_function_table(sol)
+    tf = tf_stage.transfer_function_table(sol)
     cuts = strip.output_positions(wigley)["cuts"]
     exact = sol.sectional_loads(cuts)[1][1]
-    np.testing.assert_allclose(strip.transfer_function(tf, 1.5, "bending_moment", cuts), exact, rtol=1e-8)
+    np.testing.assert_allclose(response.transfer_function(tf, 1.5, "bending_moment", cuts), exact, rtol=1e-8)
     # between tabulated cuts: linear interpolation of a smooth moment, within 1 % of its peak
     mid = 0.5 * (cuts[1:] + cuts[:-1])
-    got = strip.transfer_function(tf, 1.5, "bending_moment", mid)
+    got = response.transfer_function(tf, 1.5, "bending_moment", mid)
     ref = sol.sectional_loads(mid)[1][1]
     assert np.max(np.abs(got - ref)) < 0.01 * np.abs(exact).max()
-    assert abs(strip.transfer_function(tf, 1.0, "pitch") - sol.pitch[0]) < 1e-8 * abs(sol.pitch[0])
+    assert abs(response.transfer_function(tf, 1.0, "pitch") - sol.pitch[0]) < 1e-8 * abs(sol.pitch[0])
     with pytest.raises(ValueError, match="outside the tabulated range"):
-        strip.transfer_function(tf, 1.0, "bending_moment", [200.0])
+        response.transfer_function(tf, 1.0, "bending_moment", [200.0])

@@ -27,7 +27,7 @@ def s175(tmp_path_factory):
 
 
 def _summary(p: Pipeline, case=CASE) -> pd.Series:
-    return io.read_table(p.path("summary", case), "summary").set_index("item")["two_step"]
+    return io.read_frame(p.path("summary", case), "summary").set_index("item")["two_step"]
 
 
 def _copy(p: Pipeline, tmp_path, **sections) -> Pipeline:
@@ -37,30 +37,30 @@ def _copy(p: Pipeline, tmp_path, **sections) -> Pipeline:
 
 
 def test_whipping_closes_at_the_ends_and_adds_to_the_linear_moment(s175):
-    sec = io.read_table(s175.path("whipping_sections", CASE), "whipping_sections")
+    sec = io.read_frame(s175.path("whipping_sections", CASE), "whipping_sections")
     ends = sec[(sec.x_m == sec.x_m.min()) | (sec.x_m == sec.x_m.max())]
     assert np.abs(ends.vbm_knm).max() < 1e-9 * np.abs(sec.vbm_knm).max()
-    total = io.read_table(s175.path("total", CASE), "total")
+    total = io.read_frame(s175.path("total", CASE), "total")
     assert np.allclose(total.vbm_ss5_total_knm, total.vbm_ss5_linear_knm + total.vbm_ss5_whipping_knm)
     s = _summary(s175)
-    assert s["VBM5"] > io.read_table(s175.path("summary", CASE), "summary").set_index("item").loc["VBM5", "linear"]
+    assert s["VBM5"] > io.read_frame(s175.path("summary", CASE), "summary").set_index("item").loc["VBM5", "linear"]
 
 
 def test_no_slam_gives_no_whipping_and_total_equals_linear(s175, tmp_path):
     p = _copy(s175, tmp_path)
-    loads = io.read_table(p.path("slam_loads", CASE), "slam_loads")
+    loads = io.read_frame(p.path("slam_loads", CASE), "slam_loads")
     loads[["f_bottom_kn_m", "f_momentum_kn_m"]] = 0.0
     io.write_table(loads, p.path("slam_loads", CASE), "slam_loads")
     p.whipping(CASE)
     p.superpose(CASE)
-    whip = io.read_table(p.path("whipping", CASE), "whipping")
+    whip = io.read_frame(p.path("whipping", CASE), "whipping")
     assert np.all(whip.drop(columns="t_s").to_numpy() == 0.0)
-    total = io.read_table(p.path("total", CASE), "total")
+    total = io.read_frame(p.path("total", CASE), "total")
     for k in ("ss2", "ss5", "ss75"):
         assert np.array_equal(total[f"vbm_{k}_total_knm"], total[f"vbm_{k}_linear_knm"])
     # linear: exact amplitudes; two-step: max - min of the sampled history, which differs by at
     # most (omega_e dt)^2 / 8 relative (about 1e-5 here)
-    summ = io.read_table(p.path("summary", CASE), "summary")
+    summ = io.read_frame(p.path("summary", CASE), "summary")
     assert np.allclose(summ.linear, summ.two_step, rtol=1e-4)
 
 
@@ -69,15 +69,15 @@ def test_whipping_rings_at_the_wet_two_node_period(s175, tmp_path):
     moment rings freely, and its spectral peak is the wet 2-node frequency. (In the periodic
     steady state the response sits on the encounter harmonics instead.)"""
     p = _copy(s175, tmp_path, whipping={"initial_state": "rest"})
-    loads = io.read_table(p.path("slam_loads", CASE), "slam_loads")
+    loads = io.read_frame(p.path("slam_loads", CASE), "slam_loads")
     t_all = np.unique(loads.t_s)
     period = 2 * np.pi / 0.9648  # encounter period of lambda/L = 1 at Fn 0.25, about 6.51 s
     loads.loc[loads.t_s > period, ["f_bottom_kn_m", "f_momentum_kn_m"]] = 0.0
     io.write_table(loads, p.path("slam_loads", CASE), "slam_loads")
     p.whipping(CASE)
-    freq = io.read_table(p.path("mode_frequencies"), "mode_frequencies").set_index("name")
+    freq = io.read_frame(p.path("mode_frequencies"), "mode_frequencies").set_index("name")
     f2 = freq.loc["2-node", "wet_hz"]
-    whip = io.read_table(p.path("whipping", CASE), "whipping")
+    whip = io.read_frame(p.path("whipping", CASE), "whipping")
     free = whip[whip.t_s > period + 1.0]
     dt = t_all[1] - t_all[0]
     f, pxx = signal.periodogram(free.vbm_ss5_knm.to_numpy(), fs=1 / dt, nfft=2**18, detrend="linear")
@@ -109,9 +109,9 @@ def test_half_the_time_step_changes_the_midship_peak_by_less_than_two_percent(s1
 def test_impulse_at_one_station_gives_the_analytic_modal_response(s175):
     """A short triangular load pulse on one strip, from rest: every mode responds as
     q_r = I phi_r(x0) / (M_r w_d) exp(-zeta w t) sin(w_d t) after the pulse."""
-    sec = io.read_table(s175.path("sections"), "sections")
-    freq = io.read_table(s175.path("mode_frequencies"), "mode_frequencies")
-    shapes = io.read_table(s175.path("mode_shapes"), "mode_shapes")
+    sec = io.read_frame(s175.path("sections"), "sections")
+    freq = io.read_frame(s175.path("mode_frequencies"), "mode_frequencies")
+    shapes = io.read_frame(s175.path("mode_shapes"), "mode_shapes")
     x = sec.x_m.to_numpy()
     width = (sec.x_fore_m - sec.x_aft_m).to_numpy()
     keep = freq[freq["mode"] >= 2].head(5)
@@ -123,7 +123,7 @@ def test_impulse_at_one_station_gives_the_analytic_modal_response(s175):
     impulse = 2e6 * dt * width[j]
     m = keep.generalised_mass_kg.to_numpy()
     w = 2 * np.pi * keep.wet_hz.to_numpy()
-    z = keep.damping_ratio.to_numpy()
+    z = np.full(len(m), whipping.damping_ratio(0.051))
     out = whipping.whipping_response(t, load, x_m=x, width_m=width, wet_mass_kg_m=np.ones_like(x), shapes=phi,
                                      omega_rad_s=w, zeta=z, generalised_mass_kg=m, x_cuts_m=np.array([87.5]), initial_state="rest")
     tt = t - t[i0 + 1]
@@ -142,14 +142,14 @@ def test_the_study_vbm_unit_is_inferred_from_the_ratios():
 
 
 def test_benchmark_table_against_table3(s175, tmp_path):
-    cases = {CASE: {"wavelength_over_length": 1.0, "wavelength_over_height": 20.0}}
-    out = {"table3": tmp_path / "table3.csv", "vbm_unit": tmp_path / "vbm_unit.csv"}
-    benchmark.run({"summaries": [s175.path("summary", CASE)]}, out, cases=cases)
-    t = io.read_table(out["table3"], "table3").set_index("item")
+    p = _copy(s175, tmp_path)
+    p.stage("benchmark", [CASE])
+    out = {"table3": p.path("table3"), "vbm_unit": p.path("vbm_unit")}
+    t = io.read_frame(out["table3"], "table3").set_index("item")
     assert set(t.index) == set(benchmark.ITEMS)
     # the study prints 131432 for the linear VBM5 of this case; as tf m that is 1.289e6 kN m
     assert t.loc["VBM5", "study_Linear"] == pytest.approx(131432 * 9.80665)
-    assert io.read_table(out["vbm_unit"], "vbm_unit").unit.iloc[0] == "tf m"
+    assert io.read_frame(out["vbm_unit"], "vbm_unit").unit.iloc[0] == "tf m"
     for item in benchmark.ITEMS:
         row = t.loc[item]
         assert row.elastic_min <= row.elastic_max
@@ -176,12 +176,12 @@ def test_a_user_hull_from_offsets_runs_through_every_stage(tmp_path):
         hydro=dict(n_omega=100, n_impact_draughts=30),
     )
     p = Pipeline(tmp_path / "run", cfg).all(["wl1.00_h20"])
-    hs = io.read_table(p.path("hydrostatics"), "hydrostatics").set_index("quantity")["value"]
+    hs = io.read_frame(p.path("hydrostatics"), "hydrostatics").set_index("quantity")["value"]
     assert hs["volume"] == pytest.approx(4 * L * B * T / 9, rel=5e-3)
     assert hs["lcb_from_ap"] == pytest.approx(L / 2, rel=1e-9)
-    sec = io.read_table(p.path("whipping_sections", "wl1.00_h20"), "whipping_sections")
+    sec = io.read_frame(p.path("whipping_sections", "wl1.00_h20"), "whipping_sections")
     ends = sec[(sec.x_m == sec.x_m.min()) | (sec.x_m == sec.x_m.max())]
     assert np.abs(ends.vbm_knm).max() < 1e-9 * np.abs(sec.vbm_knm).max()
-    s = io.read_table(p.path("summary", "wl1.00_h20"), "summary").set_index("item")
+    s = io.read_frame(p.path("summary", "wl1.00_h20"), "summary").set_index("item")
     assert np.isfinite(s[["linear", "two_step"]].to_numpy()).all()
     assert s.loc["VBM5", "two_step"] > s.loc["VBM5", "linear"]

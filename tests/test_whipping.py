@@ -120,3 +120,24 @@ def test_force_summation_of_inertia_loads_gives_the_modal_bending_moment():
         expected = np.interp(cuts, modes.node_x_m, modes.bending_moment_nm[r])
         peak = np.abs(modes.bending_moment_nm[r]).max()
         assert np.abs(moment[0] - expected).max() < 0.01 * peak
+
+
+def test_matrix_exponential_of_an_oscillator_is_the_closed_form():
+    """exp(A t) of q'' + 2 zeta w q' + w^2 q = 0 in state form against the closed-form transition
+    matrix, over one time step and over the ten encounter periods of the periodic state; and the
+    rigid mode's exp([[0, t], [0, 0]]) = [[1, t], [0, 1]]."""
+    w, z = 6.0, 0.05
+    a = np.array([[0.0, 1.0], [-(w**2), -2 * z * w]])
+    wd = w * np.sqrt(1 - z**2)
+    for t in (0.01, 0.37, 65.1):
+        e, c, s = np.exp(-z * w * t), np.cos(wd * t), np.sin(wd * t)
+        exact = e * np.array([[c + z * w / wd * s, s / wd], [-(w**2) / wd * s, c - z * w / wd * s]])
+        assert np.allclose(whipping.expm(a * t), exact, rtol=1e-12, atol=1e-14 * np.abs(exact).max())
+    assert np.allclose(whipping.expm(np.array([[0.0, 0.3], [0.0, 0.0]])), [[1.0, 0.3], [0.0, 1.0]], rtol=1e-15, atol=1e-15)
+
+
+def test_damping_ratio_of_the_study_log_decrement():
+    """zeta = delta / sqrt(4 pi^2 + delta^2): 0.008117 for the study's 0.051, and a free decay with it
+    loses exactly the log decrement per cycle (checked in the decay test above)."""
+    assert whipping.damping_ratio(0.051) == pytest.approx(0.0081166, rel=1e-4)
+    assert whipping.damping_ratio(0.0) == 0.0

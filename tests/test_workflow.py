@@ -1,13 +1,29 @@
-"""The workflow run by Snakemake in a temporary directory with its own config."""
+"""The workflow run by Snakemake in a temporary directory with its own config: outputs, batches and
+the rerun contract (a change reruns the stage that reads it and what follows, nothing upstream)."""
 
 from __future__ import annotations
 
-import pandas as pd
+import re
+import shutil
+
+import numpy as np
 
 from conftest import default_config, planned_jobs, run_snakemake, write_config
 from twostep import io
+from twostep.config import embedded_offsets
+from twostep.stages import STAGES, table_enabled
 
 HULL_FILES = ["sections", "contours", "hydrostatics", "mass", "stiffness"]
+
+
+def _rules(proc) -> set[str]:
+    """Planned rules with the batch suffix taken off (slamming_batch2 -> slamming)."""
+    return {re.sub(r"_batch\d+$", "", r) for r in planned_jobs(proc)}
+
+
+def _count(proc, rule):
+    """Planned jobs of ``rule`` over all its batches (one job per batch rule)."""
+    return sum(1 for r in planned_jobs(proc) if re.fullmatch(rf"{rule}(_batch\d+)?", r))
 
 
 def test_hull_stage_runs_in_its_own_directory(tmp_path):
@@ -18,64 +34,74 @@ def test_hull_stage_runs_in_its_own_directory(tmp_path):
     targets = [io.TABLES[key].path for key in HULL_FILES]
     run_snakemake(tmp_path, "-j2", *targets)
     for key in HULL_FILES:
-        df = io.read_table(tmp_path / io.TABLES[key].path, key)
-        assert len(df) > 0
-    assert len(pd.read_csv(tmp_path / "results/hull/sections.csv")) == 24
+        assert io.read_table(tmp_path / io.TABLES[key].path, key).n_rows > 0
+    assert io.read_table(tmp_path / "results/hull/sections.csv", "sections").n_rows == 24
     assert (tmp_path / "logs" / "hull.log").read_text().count("hydrostatics:") >= 10
-    # nothing left to do for the hull; a changed hull parameter reruns it
     assert "hull" not in planned_jobs(run_snakemake(tmp_path, "-n", *targets))
     cfg["hull"]["n_strips"] = 30
     write_config(tmp_path, cfg)
     assert "hull" in planned_jobs(run_snakemake(tmp_path, "-n", *targets))
 
 
-def _small_config():
+def _small_config(tmp_path):
     cfg = default_config()
     cfg["hull"]["n_strips"] = 20
     cfg["hydro"].update(n_omega=100, n_impact_draughts=30)
     cfg["waves"] = {"wavelength_over_length": [1.0], "wavelength_over_height": [30, 20]}
+    cfg["jobs"] = {"cases_per_batch": 1}
+    # the hull from files of the user's: editing one must rerun the hull and everything after it
+    shutil.copy(embedded_offsets(), tmp_path / "offsets.csv")
+    cfg["ship"]["offsets_csv"] = "offsets.csv"
+    x = np.linspace(-5.0, 180.0, 38)
+    rows = "\n".join(f"{xi},{1.236e13 * (0.6 + 0.4 * np.sin(np.pi * xi / 175) ** 2):.6e},1.0" for xi in x)
+    (tmp_path / "stiffness.csv").write_text("x_m,ei_nm2,shear_area_m2\n" + rows + "\n")
+    cfg["hull"]["stiffness_csv"] = "stiffness.csv"
     return cfg
 
 
 UPSTREAM = {"hull", "hydro", "plot_hydro", "transfer_functions", "plot_linear", "linear", "modes", "plot_modes"}
-STEP2 = {"slamming", "whipping", "superpose", "benchmark", "plot_benchmark", "plot_cases", "plot_slamming", "all"}
+AFTER_SLAMMING = {"slamming", "whipping", "superpose", "benchmark", "plot_benchmark", "plot_cases", "plot_slamming", "all"}
+AFTER_WHIPPING = AFTER_SLAMMING - {"slamming", "plot_slamming"}
 
 
 def test_tuning_loop_reruns_only_what_a_change_affects(tmp_path):
-    """The whole workflow on a small config; then a changed slamming parameter reruns slamming and
-    everything after it for every case, and nothing upstream; a whipping parameter reruns from
-    whipping on; a wave height reruns that case's chain but not the transfer functions."""
-    cfg = _small_config()
+    """The whole workflow on a small config in batches of one case; then a slamming parameter reruns
+    slamming and everything after it for every case, a whipping parameter (the damping too) reruns
+    from whipping on, a time step of the histories reruns from the linear stage on but not the
+    transfer functions, and an edited stiffness or offsets file reruns the hull and all after it."""
+    cfg = _small_config(tmp_path)
     write_config(tmp_path, cfg)
     run_snakemake(tmp_path, "-j2")
-    for key in io.TABLES:
-        if key in ("whipping_modes",):
+    for key, table in io.TABLES.items():
+        if not table_enabled(key, cfg):
             continue
-        path = io.TABLES[key].path
         for case in ("wl1.00_h30", "wl1.00_h20"):
-            assert (tmp_path / path.format(case=case)).exists(), path
+            assert (tmp_path / table.path.format(case=case)).exists(), table.path
+    assert not (tmp_path / io.TABLES["relative_motion"].path.format(case="wl1.00_h30")).exists()
+    for case in ("wl1.00_h30", "wl1.00_h20"):
+        assert (tmp_path / f"logs/slamming/{case}.log").read_text().count("bottom events") == 1
     assert planned_jobs(run_snakemake(tmp_path, "-n")) == []
 
-    cfg["slamming"]["threshold_velocity_coefficient"] = 0.11
-    write_config(tmp_path, cfg)
-    proc = run_snakemake(tmp_path, "-n")
-    assert set(planned_jobs(proc)) == STEP2
+    def plan(**changes):
+        c = _small_config(tmp_path)
+        for section, values in changes.items():
+            c[section].update(values)
+        write_config(tmp_path, c)
+        return run_snakemake(tmp_path, "-n")
+
+    proc = plan(slamming={"threshold_velocity_coefficient": 0.11})
+    assert _rules(proc) == AFTER_SLAMMING
     assert _count(proc, "slamming") == 2 and _count(proc, "whipping") == 2
+    assert _rules(plan(whipping={"n_elastic_modes": 4})) == AFTER_WHIPPING
+    assert _rules(plan(whipping={"log_decrement": 0.06})) == AFTER_WHIPPING  # damping is whipping's
+    planned = _rules(plan(linear={"time_step_s": 0.02}))
+    assert "linear" in planned and not planned & {"hull", "hydro", "transfer_functions", "plot_linear", "modes"}
 
-    cfg = _small_config()
-    cfg["whipping"]["log_decrement"] = 0.06  # damping lives in the modes stage too
-    write_config(tmp_path, cfg)
-    assert set(planned_jobs(run_snakemake(tmp_path, "-n"))) == {"modes", "plot_modes"} | STEP2 - {"slamming", "plot_slamming"}
-
-    cfg = _small_config()
-    cfg["waves"]["wavelength_over_height"] = [30, 25]
-    write_config(tmp_path, cfg)
-    planned = set(planned_jobs(run_snakemake(tmp_path, "-n")))
-    assert "linear" in planned and not planned & {"hull", "hydro", "transfer_functions", "modes"}
-
-
-def _count(proc, rule):
-    import re
-
-    m = re.search(rf"^{rule}\s+(\d+)$", proc.stdout + proc.stderr, re.M)
-    return int(m.group(1)) if m else 0
+    write_config(tmp_path, _small_config(tmp_path))
+    text = (tmp_path / "stiffness.csv").read_text().replace(",1.0\n", ",1.1\n")
+    (tmp_path / "stiffness.csv").write_text(text)
+    assert _rules(run_snakemake(tmp_path, "-n")) == set(STAGES) | UPSTREAM | AFTER_SLAMMING
+    run_snakemake(tmp_path, "-j2", "hull")
+    offsets = tmp_path / "offsets.csv"
+    offsets.write_text("# edited by the test\n" + offsets.read_text())
+    assert "hull" in _rules(run_snakemake(tmp_path, "-n"))

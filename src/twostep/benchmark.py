@@ -17,25 +17,24 @@ References
 from __future__ import annotations
 
 import logging
-from importlib import resources
 
 import numpy as np
 import pandas as pd
 
+from twostep.quantities import ITEMS as _ITEMS
+from twostep.quantities import KN_PER_TF
+
 log = logging.getLogger(__name__)
 
-#: Standard gravity, the factor between tf m and kN m [kN/tf].
-KN_PER_TF = 9.80665
-
-ITEMS = ["PITCH", "RwFP", "RwAP", "VaFP", "VaAP", "VBM7.5", "VBM5", "VBM2"]
+ITEMS = list(_ITEMS)
 ELASTIC = ["A", "B", "C", "D", "E"]
 PROGRAMS = ["A", "B", "C", "D", "E", "F", "B*", "Linear"]
 
 
-def study_table() -> pd.DataFrame:
-    """Table 3 in long format with a numeric ``waveheight_over_wavelength`` (1/30 -> 0.0333...)."""
-    path = resources.files("twostep") / "data" / "watanabe1999_table3.csv"
-    df = pd.read_csv(str(path))
+def study_table(raw: pd.DataFrame) -> pd.DataFrame:
+    """Table 3 (the package's ``data/watanabe1999_table3.csv``, long format) with a numeric
+    ``wavelength_over_height`` (``1/30`` -> 30)."""
+    df = raw.copy()
     df["wavelength_over_height"] = df["waveheight_over_wavelength"].map(lambda s: float(s.split("/")[1]))
     return df
 
@@ -67,11 +66,13 @@ def infer_vbm_unit(ratios: np.ndarray) -> tuple[str, float, str]:
     return unit, factor, reason
 
 
-def compare(summaries: dict[str, pd.DataFrame], cases: dict[str, dict]) -> tuple[pd.DataFrame, dict]:
+def compare(summaries: dict[str, pd.DataFrame], cases: dict[str, dict], study: pd.DataFrame) -> tuple[pd.DataFrame, dict]:
     """Our summaries beside the study's Table 3.
 
     Parameters
     ----------
+    study : DataFrame
+        The study's Table 3 (:func:`study_table`).
     summaries : dict
         case id -> summary table (``item, linear, two_step, unit``), VBM in kN m.
     cases : dict
@@ -86,7 +87,7 @@ def compare(summaries: dict[str, pd.DataFrame], cases: dict[str, dict]) -> tuple
     unit : dict
         ``unit``, ``factor`` and ``reason`` of the VBM unit inference.
     """
-    ref = study_table()
+    ref = study
     rows = []
     for cid, case in cases.items():
         sel = ref[
@@ -132,24 +133,3 @@ def compare(summaries: dict[str, pd.DataFrame], cases: dict[str, dict]) -> tuple
     )
     table["vbm_unit_of_study"] = np.where(vbm, unit, "")
     return table, {"unit": unit, "factor": factor, "reason": reason}
-
-
-def run(inputs: dict, outputs: dict, *, cases: dict) -> None:
-    """The benchmark stage: ``inputs["summaries"]`` (one summary.csv per case, in the order of
-    ``cases``) -> ``outputs["table3"]`` and ``outputs["vbm_unit"]``."""
-    from twostep import io
-
-    summaries = {cid: io.read_table(path, "summary") for cid, path in zip(cases, inputs["summaries"])}
-    table, unit = compare(summaries, cases)
-    if table.empty:
-        table = pd.DataFrame(columns=io.columns("table3"))
-    table = table[io.columns("table3")]
-    for _, r in table.iterrows():
-        log.info("%-10s %-7s ours %10.4g  study Linear %10.4g  ratio %6.3f  two-step %10.4g (%s A-E)",
-                 r["case"], r["item"], r["ours_linear"], r["study_Linear"], r["ratio_linear"], r["ours_two_step"], r["two_step_vs_elastic"])
-    io.write_tables(
-        {
-            "table3": (table, outputs["table3"]),
-            "vbm_unit": (pd.DataFrame([{"unit": unit["unit"], "knm_per_printed_unit": unit["factor"], "reason": unit["reason"]}]), outputs["vbm_unit"]),
-        }
-    )

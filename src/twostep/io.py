@@ -14,6 +14,7 @@ significant digits where the table says so); a ``.csv.gz`` path is gzip-compress
 
 from __future__ import annotations
 
+import gzip
 import os
 import tempfile
 from pathlib import Path
@@ -52,11 +53,14 @@ def columns(key: str) -> list[str]:
     return list(TABLES[key].columns)
 
 
+_POW10 = 10.0 ** np.arange(0, 309)
+
+
 def round_significant(values, digits: int) -> np.ndarray:
     """``values`` rounded to ``digits`` significant digits (finite non-zero values; others as they are).
 
-    The result is the double nearest to the rounded decimal, so that its shortest text has at most
-    ``digits`` significant digits.
+    The result is, but for the last bit, the double nearest to the rounded decimal, so that its
+    shortest text has at most ``digits`` significant digits (relative rounding below 5 10^-digits).
     """
     x = np.asarray(values, dtype=float)
     out = x.copy()
@@ -65,7 +69,7 @@ def round_significant(values, digits: int) -> np.ndarray:
         return out
     v = x[nz]
     k = digits - 1 - np.floor(np.log10(np.abs(v))).astype(int)  # decimal places kept
-    p = 10.0 ** np.abs(k)
+    p = _POW10[np.minimum(np.abs(k), 308)]
     out[nz] = np.where(k >= 0, np.round(v * p) / p, np.round(v / p) * p)
     return out
 
@@ -91,28 +95,43 @@ def _as_columns(table, key: str) -> Columns:
     return cols
 
 
-def _arrow_table(cols: Columns, digits: int | None) -> pa.Table:
-    arrays = {}
-    for c, v in cols.items():
-        if v.dtype.kind == "f" and digits is not None:
-            v = round_significant(v, digits)
-        elif v.dtype.kind in "OUS":
-            v = np.array(["" if x is None else str(x) for x in v], dtype=object)
-        arrays[c] = pa.array(v)
-    return pa.table(arrays)
+def _arrow_array(v: np.ndarray, digits: int | None) -> pa.Array:
+    """A numpy column as an arrow array, built from its buffers (``pa.array`` imports pandas, which
+    costs a per-case job more than its physics). NaN (an optional value the reference does not
+    give) becomes a null: an empty field."""
+    n = len(v)
+    if v.dtype.kind in "OUS":
+        enc = [b"" if x is None else str(x).encode() for x in v]
+        offsets = np.zeros(n + 1, dtype=np.int32)
+        np.cumsum([len(e) for e in enc], out=offsets[1:])
+        return pa.Array.from_buffers(pa.string(), n, [None, pa.py_buffer(offsets), pa.py_buffer(b"".join(enc))])
+    if v.dtype.kind in "biu":
+        return pa.Array.from_buffers(pa.int64(), n, [None, pa.py_buffer(np.ascontiguousarray(v, dtype=np.int64))])
+    x = np.ascontiguousarray(round_significant(v, digits) if digits is not None else v, dtype=np.float64)
+    nan = np.isnan(x)
+    validity = pa.py_buffer(np.packbits(~nan, bitorder="little")) if nan.any() else None
+    return pa.Array.from_buffers(pa.float64(), n, [validity, pa.py_buffer(x)], null_count=int(nan.sum()))
+
+
+def _csv_bytes(cols: Columns, table: Table) -> bytes:
+    """The CSV text of ``cols``: the header by hand (pyarrow would quote it), the rows by pyarrow."""
+    arrow = pa.Table.from_arrays([_arrow_array(v, table.digits) for v in cols.values()], names=list(cols))
+    sink = pa.BufferOutputStream()
+    pa_csv.write_csv(arrow, sink, pa_csv.WriteOptions(include_header=False, quoting_style="needed"))
+    return (",".join(cols) + "\n").encode() + sink.getvalue().to_pybytes()
 
 
 def _write_atomic(cols: Columns, path: Path, table: Table) -> None:
+    data = _csv_bytes(cols, table)
+    if path.name.endswith(".gz"):
+        # level 1: a tenth of the default's time for 8 % more bytes; mtime 0: the same bytes every run
+        data = gzip.compress(data, compresslevel=1, mtime=0)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
-        with os.fdopen(fd, "wb") as raw:
-            sink = pa.CompressedOutputStream(raw, "gzip") if path.name.endswith(".gz") else pa.PythonFile(raw, mode="w")
-            # the header by hand (pyarrow would quote it), the rows by pyarrow's C++ writer
-            sink.write((",".join(cols) + "\n").encode())
-            options = pa_csv.WriteOptions(include_header=False, quoting_style="needed")
-            pa_csv.write_csv(_arrow_table(cols, table.digits), sink, options)
-            sink.close()
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes the file private; results are ordinary files
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -148,28 +167,46 @@ def read_table(path: str | os.PathLike, key: str) -> Columns:
         If the file's columns differ from those of ``TABLES[key]``.
     """
     expected = columns(key)
-    text_columns = {c: pa.string() for c in expected if c in _TEXT_COLUMNS}
+    types = {c: pa.string() if c in _TEXT_COLUMNS else pa.int64() if c in _INT_COLUMNS else pa.float64() for c in expected}
     data = pa_csv.read_csv(
         str(path),
-        convert_options=pa_csv.ConvertOptions(column_types=text_columns, strings_can_be_null=False),
+        convert_options=pa_csv.ConvertOptions(column_types=types, strings_can_be_null=False),
     )
     if data.column_names != expected:
         raise ValueError(f"{path}: columns {data.column_names} differ from the documented {expected} of table {key!r}")
-    out = Columns()
-    for name, col in zip(data.column_names, data.columns):
-        if pa.types.is_null(col.type):
-            out[name] = np.full(len(col), np.nan)
-        elif pa.types.is_string(col.type) or pa.types.is_large_string(col.type):
-            out[name] = np.asarray(col.to_pylist(), dtype=object)
-        else:
-            out[name] = col.to_numpy()
-    return out
+    return Columns((name, _to_numpy(col.combine_chunks())) for name, col in zip(data.column_names, data.columns))
+
+
+def _to_numpy(arr: pa.Array) -> np.ndarray:
+    """A float64, int64 or string arrow array as numpy, read from its buffers (pyarrow's own
+    ``to_numpy`` imports pandas, which costs a per-case job more than its physics); a null
+    (empty field) becomes NaN in a float column."""
+    n, off = len(arr), arr.offset
+    validity, *buffers = arr.buffers()
+    if pa.types.is_string(arr.type):
+        offsets = np.frombuffer(buffers[0], dtype=np.int32, count=n + 1, offset=4 * off)
+        data = bytes(buffers[1]) if buffers[1] is not None else b""
+        return np.array([data[a:b].decode() for a, b in zip(offsets[:-1], offsets[1:])], dtype=object)
+    dtype = np.float64 if pa.types.is_floating(arr.type) else np.int64
+    values = np.frombuffer(buffers[0], dtype=dtype, count=n, offset=8 * off).copy()
+    if arr.null_count:
+        bits = np.unpackbits(np.frombuffer(validity, dtype=np.uint8), bitorder="little")[off : off + n]
+        if dtype is np.int64:
+            raise ValueError(f"an integer column has {arr.null_count} empty field(s)")
+        values[bits == 0] = np.nan
+    return values
 
 
 def read_frame(path: str | os.PathLike, key: str):
     """:func:`read_table` as a pandas DataFrame."""
     return read_table(path, key).to_pandas()
 
+
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+#: Columns read as integers (every other column that is not text is read as float64).
+_INT_COLUMNS = {"strip", "mode", "event", "extended", "complete"}
 
 #: Columns read as text whatever they hold (names, units, kinds, reasons).
 _TEXT_COLUMNS = {"quantity", "unit", "name", "kind", "item", "case", "reason", "two_step_vs_elastic", "vbm_unit_of_study"}

@@ -15,7 +15,8 @@ keel) and its rate are
 
 with T(x) the strip's draught at rest (``sections.csv`` ``draught_m``), r the linear relative
 motion (positive when the hull rises relative to the water), Dr/Dt its substantial derivative
-(``relative_motion.csv``; the rate at which the water passing the 2-D section sees it move)
+(rebuilt from the complex amplitudes of ``response.csv`` by the stage; the rate at which the
+water passing the 2-D section sees it move)
 and :math:`c_{sw}` the dynamic swell-up factor (``swell_up_factor``; 1, the default, is
 off). A section *enters* the water while :math:`\\dot d > 0`; the keel has *emerged* while
 d < 0; the water is *above the deck* while d exceeds the deck immersion (the top of the
@@ -91,11 +92,12 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
-import pandas as pd
 
-from twostep import GRAVITY_M_S2, io
+from twostep import GRAVITY_M_S2
+from twostep.strips import Strips
 
 log = logging.getLogger(__name__)
 
@@ -111,14 +113,11 @@ WEDGE_FACTOR = {"von_karman": math.pi, "wagner": math.pi**3 / 4.0}
 #: the start and the end of each pulse within a time step, so that the impulses converge.
 SUBSTEPS = 10
 
-RELATIVE_MOTION_COLUMNS = ["t_s", "strip", "x_m", "relative_motion_m", "relative_velocity_m_s"]
-IMPACT_COLUMNS = ["strip", "x_m", "draught_m", "dm_inf_dd_kg_m2"]
-SECTION_COLUMNS = ["strip", "x_m", "keel_z_m", "draught_m"]
-CONTOUR_COLUMNS = ["strip", "x_m", "z_m", "half_breadth_m"]
-EVENT_KEYS = [
+#: Keys of the event records of :func:`strip_slamming` (forces in N, not kN).
+EVENT_KEYS = (
     "strip", "x_m", "kind", "t_s", "t_start_s", "t_end_s", "entry_velocity_m_s",
     "peak_force_n_m", "impulse_n_s_m", "time_above_deck_s", "complete",
-]
+)
 
 
 class SlammingError(ValueError):
@@ -310,7 +309,7 @@ def local_deadrise(z_m, half_breadth_m, *, keel_z_m: float, height_m: float, min
 # ------------------------------------------------------------------------------ one strip
 @dataclass
 class StripSection:
-    """What the slamming stage needs of one strip."""
+    """What the slamming stage needs of one strip: its draught, impact table and contour."""
 
     strip: int
     x_m: float
@@ -322,6 +321,32 @@ class StripSection:
     contour_half_breadth_m: np.ndarray
     deadrise_rad: float
     bottom_height_m: float
+
+    @classmethod
+    def from_strip(
+        cls, strips: Strips, i: int, table_draught_m, table_dm_dd_kg_m2, contour_z_m, contour_half_breadth_m, *,
+        bottom_height_over_draught: float, min_deadrise_deg: float,
+    ) -> "StripSection":
+        """The strip at position ``i`` of ``strips`` with its impact table and contour.
+
+        ``table_draught_m`` (ascending) and ``table_dm_dd_kg_m2`` are the strip's rows of the
+        impact added-mass table [m, kg/m^2], ``contour_z_m`` and ``contour_half_breadth_m`` its
+        contour from the keel up, heights above the baseline [m]. The bottom height is
+        ``bottom_height_over_draught`` times the local draught, the local deadrise
+        (:func:`local_deadrise`) at least ``min_deadrise_deg`` [deg].
+        """
+        draught_m = strips.draught_m[i]
+        z = np.asarray(contour_z_m) - strips.keel_z_m[i]
+        y = np.asarray(contour_half_breadth_m)
+        h_b = bottom_height_over_draught * draught_m
+        beta = local_deadrise(z, y, keel_z_m=0.0, height_m=h_b, min_deadrise_deg=min_deadrise_deg) if h_b > 0 else math.pi / 2
+        d_tab = np.asarray(table_draught_m, float)
+        return cls(
+            strip=int(strips.strip[i]), x_m=float(strips.x_m[i]), draught_m=float(draught_m),
+            deck_immersion_m=float(d_tab.max()), table_draught_m=d_tab,
+            table_dm_dd_kg_m2=np.asarray(table_dm_dd_kg_m2, float), contour_z_m=z, contour_half_breadth_m=y,
+            deadrise_rad=beta, bottom_height_m=float(h_b),
+        )
 
 
 def immersion_history(relative_motion_m, relative_velocity_m_s, draught_m, *, swell_up_factor: float = 1.0):
@@ -399,6 +424,107 @@ def _time_in(t, d, inside, a, b, level):
     return float(total)
 
 
+def _momentum_force(section: StripSection, immersion_m, immersion_rate_m_s):
+    """:func:`momentum_impact_force` with the strip's impact table interpolated at the immersion [N/m]."""
+    dm_dd = np.interp(immersion_m, section.table_draught_m, section.table_dm_dd_kg_m2)
+    return momentum_impact_force(dm_dd, immersion_rate_m_s)
+
+
+def _bottom_force(section: StripSection, immersion_m, immersion_rate_m_s, *, model, water_density_kg_m3, ochi_motter_k0):
+    """The bottom-slamming force of ``model`` on the strip [N/m]."""
+    if model == "ochi_motter":
+        yb = np.interp(immersion_m, section.contour_z_m, section.contour_half_breadth_m)
+        return pressure_impact_force(2.0 * yb, immersion_rate_m_s, k0=ochi_motter_k0, water_density_kg_m3=water_density_kg_m3)
+    return wedge_impact_force(immersion_m, immersion_rate_m_s, section.deadrise_rad, model=model, water_density_kg_m3=water_density_kg_m3)
+
+
+@dataclass
+class _Regime:
+    """One force regime of a strip on the fine grid: its force, where it acts, and the force law."""
+
+    f: np.ndarray
+    active: np.ndarray
+    force: object  # force(immersion, rate) [N/m]
+
+
+def _bottom_slams(t, d, v, phases, *, bottom_model: str, bottom_height_m: float, threshold_velocity_m_s: float):
+    """The bottom slams of one strip on the fine grid.
+
+    Returns
+    -------
+    bottom_phase : ndarray of bool
+        Where a bottom phase is on: from the re-entry to the first sample with d >= h_b.
+    slams : list of tuple
+        (phase number, re-entry index j, end index e, crossing time, crossing velocity) of each.
+    """
+    bottom_phase = np.zeros(d.shape, bool)
+    slams = []
+    if bottom_model == "none" or bottom_height_m <= 0:
+        return bottom_phase, slams
+    for k, (a, b) in enumerate(phases):
+        # bottom slam: the first upward crossing of d = 0 in the phase, faster than the threshold
+        cand = np.arange(max(a, 1), b + 1)
+        up = cand[(d[cand] > 0.0) & (d[cand - 1] <= 0.0)]
+        if not len(up):
+            continue
+        j = int(up[0])
+        t_c, w = _cross_time(t, d, j, 0.0)
+        v_c = float(v[j - 1] + w * (v[j] - v[j - 1]))
+        if v_c > threshold_velocity_m_s:
+            stop = np.flatnonzero(d[j : b + 1] >= bottom_height_m)
+            e = j + int(stop[0]) if len(stop) else b + 1  # first index after the bottom phase
+            if e > j:
+                bottom_phase[j:e] = True
+                slams.append((k, j, e, float(t_c), v_c))
+    return bottom_phase, slams
+
+
+def _momentum_event(t, d, v, mom: _Regime, a: int, b: int, wet: np.ndarray, levels, common: dict) -> dict:
+    """The momentum event of the entry phase over the fine samples a..b."""
+    imp, peak, t_start, t_end = 0.0, 0.0, None, None
+    for p, q in _runs(mom.active[a : b + 1]):
+        i_, pk_, t0_, t1_ = _pulse(t, d, v, mom.f, mom.active, a + p, a + q, mom.force, levels)
+        imp, peak = imp + i_, max(peak, pk_)
+        t_start = t0_ if t_start is None else t_start
+        t_end = t1_
+    seg = mom.f[a : b + 1]
+    i_pk = a + int(np.argmax(seg)) if seg.max() > 0 else a + int(np.argmax(wet))
+    return dict(
+        kind="momentum", t_s=float(t[i_pk]),
+        t_start_s=float(t[i_pk]) if t_start is None else t_start,
+        t_end_s=float(t[i_pk]) if t_end is None else t_end,
+        entry_velocity_m_s=float(v[i_pk]), peak_force_n_m=max(peak, float(seg.max())),
+        impulse_n_s_m=imp, **common,
+    )
+
+
+def _strip_events(section: StripSection, t, d, v, phases, slams, bottom: _Regime, mom: _Regime, *, momentum_slamming: bool):
+    """The slam events of one strip (the records of :func:`strip_slamming`)."""
+    deck = section.deck_immersion_m
+    levels = (0.0, section.bottom_height_m, deck)
+    above = d > deck
+    events = []
+    for k, (a, b) in enumerate(phases):
+        wet = d[a : b + 1] > 0.0
+        if not wet.any():
+            continue
+        cycle_end = phases[k + 1][0] if k + 1 < len(phases) else len(t)
+        common = dict(
+            strip=section.strip, x_m=section.x_m, complete=int(a > 0 and b < len(t) - 1),
+            time_above_deck_s=_time_in(t, d, above, a, cycle_end, deck),
+        )
+        for kk, j, e, t_c, v_c in slams:
+            if kk == k:
+                imp, peak, _, t_end = _pulse(t, d, v, bottom.f, bottom.active, j, e - 1, bottom.force, levels)
+                events.append(
+                    dict(kind="bottom", t_s=t_c, t_start_s=t_c, t_end_s=t_end, entry_velocity_m_s=v_c,
+                         peak_force_n_m=peak, impulse_n_s_m=imp, **common)
+                )
+        if momentum_slamming:
+            events.append(_momentum_event(t, d, v, mom, a, b, wet, levels, common))
+    return events
+
+
 def strip_slamming(
     t_s,
     immersion_m,
@@ -440,7 +566,7 @@ def strip_slamming(
     f_bottom, f_momentum : ndarray
         Forces per unit length at the samples of ``t_s`` [N/m], upward.
     events : list of dict
-        One per slam event, keys as the ``slam_events`` table (forces in N, not kN).
+        One per slam event, keys :data:`EVENT_KEYS` (forces in N, not kN).
     """
     t = np.asarray(t_s, float)
     n = len(t)
@@ -448,176 +574,31 @@ def strip_slamming(
     tf = np.linspace(t[0], t[-1], (n - 1) * substeps + 1)
     d = np.interp(tf, t, immersion_m)
     v = np.interp(tf, t, immersion_rate_m_s)
-
-    deck = section.deck_immersion_m
-    h_b = section.bottom_height_m
-
-    def dm_dd(dd):
-        return np.interp(dd, section.table_draught_m, section.table_dm_dd_kg_m2)
-
-    def bottom_force(dd, vv):
-        if bottom_model == "ochi_motter":
-            yb = np.interp(dd, section.contour_z_m, section.contour_half_breadth_m)
-            return pressure_impact_force(2.0 * yb, vv, k0=ochi_motter_k0, water_density_kg_m3=water_density_kg_m3)
-        return wedge_impact_force(dd, vv, section.deadrise_rad, model=bottom_model, water_density_kg_m3=water_density_kg_m3)
-
-    def momentum_force(dd, vv):
-        return momentum_impact_force(dm_dd(dd), vv)
+    bottom_force = partial(_bottom_force, section, model=bottom_model, water_density_kg_m3=water_density_kg_m3,
+                           ochi_motter_k0=ochi_motter_k0)
+    momentum_force = partial(_momentum_force, section)
 
     entering = v > 0.0
-    bottom_phase = np.zeros(d.shape, bool)
     phases = _runs(entering)
-    slams = []  # (phase number, re-entry index j, end index e, crossing time, crossing velocity)
-    for k, (a, b) in enumerate(phases):
-        # bottom slam: the first upward crossing of d = 0 in the phase, faster than the threshold
-        if bottom_model == "none" or h_b <= 0:
-            break
-        cand = np.arange(max(a, 1), b + 1)
-        up = cand[(d[cand] > 0.0) & (d[cand - 1] <= 0.0)]
-        if not len(up):
-            continue
-        j = int(up[0])
-        t_c, w = _cross_time(tf, d, j, 0.0)
-        v_c = float(v[j - 1] + w * (v[j] - v[j - 1]))
-        if v_c > threshold_velocity_m_s:
-            stop = np.flatnonzero(d[j : b + 1] >= h_b)
-            e = j + int(stop[0]) if len(stop) else b + 1  # first index after the bottom phase
-            if e > j:
-                bottom_phase[j:e] = True
-                slams.append((k, j, e, float(t_c), v_c))
-
+    bottom_phase, slams = _bottom_slams(tf, d, v, phases, bottom_model=bottom_model, bottom_height_m=section.bottom_height_m,
+                                        threshold_velocity_m_s=threshold_velocity_m_s)
     f_bot = np.zeros_like(d)
     if bottom_phase.any():
         f_bot[bottom_phase] = bottom_force(d[bottom_phase], v[bottom_phase])
     # the momentum force acts while entering, wet and below the deck (above it m_inf is held at
     # its deck value), except where the bottom model replaces it
+    deck = section.deck_immersion_m
     mom_active = entering & (d > 0.0) & (d < deck) & ~bottom_phase if momentum_slamming else np.zeros(d.shape, bool)
     f_mom = np.zeros_like(d)
     f_mom[mom_active] = momentum_force(d[mom_active], v[mom_active])
-    levels = (0.0, h_b, deck)
-
-    above = d > deck
-    events = []
-    for k, (a, b) in enumerate(phases):
-        wet = d[a : b + 1] > 0.0
-        if not wet.any():
-            continue
-        cycle_end = phases[k + 1][0] if k + 1 < len(phases) else len(tf)
-        common = dict(
-            strip=section.strip, x_m=section.x_m, complete=int(a > 0 and b < len(tf) - 1),
-            time_above_deck_s=_time_in(tf, d, above, a, cycle_end, deck),
-        )
-        for kk, j, e, t_c, v_c in slams:
-            if kk == k:
-                imp, peak, _, t_end = _pulse(tf, d, v, f_bot, bottom_phase, j, e - 1, bottom_force, levels)
-                events.append(
-                    dict(kind="bottom", t_s=t_c, t_start_s=t_c, t_end_s=t_end, entry_velocity_m_s=v_c,
-                         peak_force_n_m=peak, impulse_n_s_m=imp, **common)
-                )
-        if momentum_slamming:
-            imp, peak, t_start, t_end = 0.0, 0.0, None, None
-            for p, q in _runs(mom_active[a : b + 1]):
-                i_, pk_, t0_, t1_ = _pulse(tf, d, v, f_mom, mom_active, a + p, a + q, momentum_force, levels)
-                imp, peak = imp + i_, max(peak, pk_)
-                t_start = t0_ if t_start is None else t_start
-                t_end = t1_
-            seg = f_mom[a : b + 1]
-            i_pk = a + int(np.argmax(seg)) if seg.max() > 0 else a + int(np.argmax(wet))
-            events.append(
-                dict(
-                    kind="momentum", t_s=float(tf[i_pk]),
-                    t_start_s=float(tf[i_pk]) if t_start is None else t_start,
-                    t_end_s=float(tf[i_pk]) if t_end is None else t_end,
-                    entry_velocity_m_s=float(v[i_pk]), peak_force_n_m=max(peak, float(seg.max())),
-                    impulse_n_s_m=imp, **common,
-                )
-            )
+    events = _strip_events(section, tf, d, v, phases, slams, _Regime(f_bot, bottom_phase, bottom_force),
+                           _Regime(f_mom, mom_active, momentum_force), momentum_slamming=momentum_slamming)
     return f_bot[::substeps], f_mom[::substeps], events
 
 
-# ------------------------------------------------------------------------------ inputs
-def _read(path, columns: list[str], what: str) -> pd.DataFrame:
-    df = pd.read_csv(path)
-    missing = [c for c in columns if c not in df.columns]
-    if missing:
-        raise SlammingError(f"{what} {path}: missing columns {missing}; expected at least {columns}")
-    bad = ~np.isfinite(df[columns].to_numpy(float))
-    if bad.any():
-        row, col = np.argwhere(bad)[0]
-        raise SlammingError(f"{what} {path}: column {columns[col]!r} row {row} is not finite")
-    return df
-
-
-def build_sections(
-    sections: pd.DataFrame,
-    impact: pd.DataFrame,
-    contours: pd.DataFrame,
-    strips,
-    *,
-    bottom_height_over_draught: float,
-    min_deadrise_deg: float,
-    tolerance_m: float,
-) -> list[StripSection]:
-    """The :class:`StripSection` of each of ``strips`` from the hull and hydro tables."""
-    out = []
-    sec = sections.set_index("strip")
-    for s in strips:
-        s = int(s)
-        if s not in sec.index:
-            raise SlammingError(f"strip {s} of relative_motion.csv is not in sections.csv (strips {sec.index.min()}..{sec.index.max()})")
-        row = sec.loc[s]
-        tab = impact[impact["strip"] == s].sort_values("draught_m")
-        if len(tab) < 2:
-            raise SlammingError(f"impact_added_mass.csv: strip {s} has {len(tab)} rows; expected the immersions from 0 to the deck")
-        con = contours[contours["strip"] == s]
-        if len(con) < 2:
-            raise SlammingError(f"contours.csv: strip {s} has {len(con)} points; expected its contour from keel to deck")
-        for name, x in (("impact_added_mass.csv", tab["x_m"].iloc[0]), ("contours.csv", con["x_m"].iloc[0])):
-            if abs(x - row["x_m"]) > tolerance_m:
-                raise SlammingError(f"{name}: strip {s} at x_m = {x!r}; expected {row['x_m']!r} as in sections.csv (same hull strips)")
-        z = con["z_m"].to_numpy() - row["keel_z_m"]
-        y = con["half_breadth_m"].to_numpy()
-        h_b = bottom_height_over_draught * row["draught_m"]
-        beta = local_deadrise(z, y, keel_z_m=0.0, height_m=h_b, min_deadrise_deg=min_deadrise_deg) if h_b > 0 else math.pi / 2
-        out.append(
-            StripSection(
-                strip=s,
-                x_m=float(row["x_m"]),
-                draught_m=float(row["draught_m"]),
-                deck_immersion_m=float(tab["draught_m"].max()),
-                table_draught_m=tab["draught_m"].to_numpy(float),
-                table_dm_dd_kg_m2=tab["dm_inf_dd_kg_m2"].to_numpy(float),
-                contour_z_m=z,
-                contour_half_breadth_m=y,
-                deadrise_rad=beta,
-                bottom_height_m=float(h_b),
-            )
-        )
-    return out
-
-
-def slam_tables(
-    relative_motion: pd.DataFrame,
-    sections: pd.DataFrame,
-    impact: pd.DataFrame,
-    contours: pd.DataFrame,
-    *,
-    length_m: float,
-    water_density_kg_m3: float,
-    forebody_from_x_over_l: float,
-    threshold_velocity_coefficient: float,
-    bottom_model: str,
-    bottom_height_over_draught: float,
-    min_deadrise_deg: float,
-    ochi_motter_k0: float | None,
-    momentum_slamming: bool,
-    swell_up_factor: float,
-) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The ``slam_events`` and ``slam_loads`` tables of one wave case.
-
-    Parameters are the input tables (columns as in :data:`twostep.io.TABLES`) and the keys of
-    the ``slamming`` config section (see the schema), with the ship's length and water density.
-    """
+# ------------------------------------------------------------------------------ one wave case
+def check_options(bottom_model: str, ochi_motter_k0: float | None) -> None:
+    """Raise :class:`SlammingError` for an unknown bottom model or a missing Ochi-Motter k0."""
     if bottom_model not in BOTTOM_MODELS:
         raise SlammingError(f"'slamming.bottom_model' = {bottom_model!r}: expected one of {list(BOTTOM_MODELS)}")
     if bottom_model == "ochi_motter" and (ochi_motter_k0 is None or not ochi_motter_k0 > 0):
@@ -625,51 +606,63 @@ def slam_tables(
             f"'slamming.ochi_motter_k0' = {ochi_motter_k0!r}: the ochi_motter bottom model needs a pressure "
             "coefficient k0 > 0 (no published default could be verified; see twostep.slamming.pressure_impact_force)"
         )
-    x_min = forebody_from_x_over_l * length_m
-    rm = relative_motion[relative_motion["x_m"] >= x_min - 1e-9 * length_m]
-    if rm.empty:
-        raise SlammingError(
-            f"'slamming.forebody_from_x_over_l' = {forebody_from_x_over_l!r}: relative_motion.csv has no strip with "
-            f"x_m >= {x_min:.3f} m (its strips span x_m {relative_motion['x_m'].min():.3f} to {relative_motion['x_m'].max():.3f} m)"
-        )
-    r = rm.pivot(index="t_s", columns="strip", values="relative_motion_m").sort_index()
-    v = rm.pivot(index="t_s", columns="strip", values="relative_velocity_m_s").sort_index()
-    if r.isna().any().any():
-        raise SlammingError("relative_motion.csv: the strips do not share one time axis")
-    t = r.index.to_numpy(float)
+
+
+def check_time_axis(t_s) -> np.ndarray:
+    """``t_s`` as a float array; :class:`SlammingError` unless it is a uniform axis of at least 3 samples [s]."""
+    t = np.asarray(t_s, float)
     if len(t) < 3:
-        raise SlammingError(f"relative_motion.csv: {len(t)} time samples; expected a time history")
+        raise SlammingError(f"relative motion: {len(t)} time samples; expected a time history")
     dt = np.diff(t)
     if np.ptp(dt) > 1e-6 * dt.mean() + 1e-12 or dt.min() <= 0:
-        raise SlammingError(f"relative_motion.csv: time steps from {dt.min()!r} to {dt.max()!r} s; expected a uniform time axis")
-    strips = list(r.columns)
-    secs = build_sections(
-        sections, impact, contours, strips,
-        bottom_height_over_draught=bottom_height_over_draught, min_deadrise_deg=min_deadrise_deg,
-        tolerance_m=1e-6 * length_m + 1e-6,
-    )
-    x_rm = rm.groupby("strip")["x_m"].first()
-    for sec in secs:
-        if abs(x_rm[sec.strip] - sec.x_m) > 1e-6 * length_m + 1e-6:
-            raise SlammingError(f"relative_motion.csv: strip {sec.strip} at x_m = {x_rm[sec.strip]!r}; sections.csv has {sec.x_m!r}")
-    if (impact["dm_inf_dd_kg_m2"] < 0).any():
-        log.warning("impact_added_mass.csv has %d negative dm_inf_dd values: no force there", int((impact["dm_inf_dd_kg_m2"] < 0).sum()))
+        raise SlammingError(f"relative motion: time steps from {dt.min()!r} to {dt.max()!r} s; expected a uniform time axis")
+    return t
 
+
+def slam_strips(
+    t_s, relative_motion_m, relative_velocity_m_s, sections: list[StripSection], *,
+    length_m: float, water_density_kg_m3: float, threshold_velocity_coefficient: float, bottom_model: str,
+    ochi_motter_k0: float | None, momentum_slamming: bool, swell_up_factor: float,
+):
+    """Impact forces and slam events of the strips ``sections`` in one wave case.
+
+    Parameters
+    ----------
+    t_s : ndarray, shape (nt,)
+        Uniform time axis [s].
+    relative_motion_m, relative_velocity_m_s : ndarray, shape (n, nt)
+        Relative motion r (hull up relative to the water) [m] and its substantial derivative
+        Dr/Dt [m/s] of each of the n strips.
+    sections : list of StripSection
+        The n strips.
+    length_m, water_density_kg_m3 : float
+        Lpp (for Ochi's threshold, :func:`threshold_velocity`) [m] and water density [kg/m^3].
+    threshold_velocity_coefficient, bottom_model, ochi_motter_k0, momentum_slamming, swell_up_factor
+        The keys of the ``slamming`` config section (see the schema).
+
+    Returns
+    -------
+    f_bottom, f_momentum : ndarray, shape (n, nt)
+        Forces per unit length [N/m], upward.
+    events : list of dict
+        The events of every strip, strip after strip, keys :data:`EVENT_KEYS`.
+    """
+    check_options(bottom_model, ochi_motter_k0)
+    t = check_time_axis(t_s)
+    r, v = np.asarray(relative_motion_m, float), np.asarray(relative_velocity_m_s, float)
+    if r.shape != (len(sections), len(t)) or v.shape != r.shape:
+        raise SlammingError(f"relative motion: histories of shape {r.shape} and {v.shape}; expected ({len(sections)}, {len(t)})")
     v_star = threshold_velocity(length_m, threshold_velocity_coefficient)
     log.info(
         "%d strips from x = %.2f m; threshold %.3f m/s; bottom model %s; momentum %s; swell-up %.3f",
-        len(secs), secs[0].x_m if secs else float("nan"), v_star, bottom_model, momentum_slamming, swell_up_factor,
+        len(sections), sections[0].x_m if sections else float("nan"), v_star, bottom_model, momentum_slamming, swell_up_factor,
     )
-    loads, events = [], []
-    for sec in secs:
-        d, dd = immersion_history(r[sec.strip].to_numpy(), v[sec.strip].to_numpy(), sec.draught_m, swell_up_factor=swell_up_factor)
-        fb, fm, ev = strip_slamming(
-            t, d, dd, sec,
-            bottom_model=bottom_model, momentum_slamming=momentum_slamming,
+    f_bottom, f_momentum, events = np.zeros(r.shape), np.zeros(r.shape), []
+    for i, sec in enumerate(sections):
+        d, dd = immersion_history(r[i], v[i], sec.draught_m, swell_up_factor=swell_up_factor)
+        f_bottom[i], f_momentum[i], ev = strip_slamming(
+            t, d, dd, sec, bottom_model=bottom_model, momentum_slamming=momentum_slamming,
             threshold_velocity_m_s=v_star, water_density_kg_m3=water_density_kg_m3, ochi_motter_k0=ochi_motter_k0,
-        )
-        loads.append(
-            pd.DataFrame({"t_s": t, "strip": sec.strip, "x_m": sec.x_m, "f_bottom_kn_m": fb / 1e3, "f_momentum_kn_m": fm / 1e3})
         )
         events.extend(ev)
         log.info(
@@ -678,48 +671,4 @@ def slam_tables(
             sec.strip, sec.x_m, sec.draught_m, sec.deck_immersion_m, math.degrees(sec.deadrise_rad), d.min(), d.max(),
             sum(e["kind"] == "bottom" for e in ev), sum(e["kind"] == "momentum" for e in ev),
         )
-    loads_df = pd.concat(loads, ignore_index=True).sort_values(["t_s", "strip"], kind="stable")[io.columns("slam_loads")]
-    ev = pd.DataFrame(events, columns=EVENT_KEYS)
-    ev["peak_force_kn_m"] = ev["peak_force_n_m"] / 1e3
-    ev["impulse_kn_s_m"] = ev["impulse_n_s_m"] / 1e3
-    ev = ev.sort_values(["t_s", "strip", "kind"], kind="stable").reset_index(drop=True)
-    ev["event"] = np.arange(len(ev))
-    return ev[io.columns("slam_events")], loads_df.reset_index(drop=True)
-
-
-# ------------------------------------------------------------------------------ stage
-def run(inputs: dict, outputs: dict, *, slamming: dict, ship: dict, speed: dict | None = None) -> None:
-    """The slamming stage of one wave case.
-
-    ``inputs`` maps ``relative_motion``, ``impact``, ``sections`` and ``contours`` to the CSV
-    files; ``outputs`` maps ``events`` and ``loads``. ``slamming`` holds the keys of the
-    ``slamming`` config section; ``ship`` gives ``length_m`` and ``water_density_kg_m3``.
-    ``speed`` is not used: the relative velocity of the linear stage already contains the
-    forward-speed term -U dr/dx.
-    """
-    rm = _read(inputs["relative_motion"], RELATIVE_MOTION_COLUMNS, "relative motion")
-    impact = _read(inputs["impact"], IMPACT_COLUMNS, "impact added mass")
-    sections = _read(inputs["sections"], SECTION_COLUMNS, "sections")
-    contours = _read(inputs["contours"], CONTOUR_COLUMNS, "contours")
-    events, loads = slam_tables(
-        rm, sections, impact, contours,
-        length_m=ship["length_m"], water_density_kg_m3=ship["water_density_kg_m3"], **slamming,
-    )
-    for kind in ("bottom", "momentum"):
-        e = events[events["kind"] == kind]
-        if len(e):
-            log.info(
-                "%s events: %d at %d strips; peak force max %.1f kN/m at x = %.2f m; impulse max %.2f kN s/m; "
-                "entry velocity %.3f to %.3f m/s",
-                kind, len(e), e["strip"].nunique(), e["peak_force_kn_m"].max(), e.loc[e["peak_force_kn_m"].idxmax(), "x_m"],
-                e["impulse_kn_s_m"].max(), e["entry_velocity_m_s"].min(), e["entry_velocity_m_s"].max(),
-            )
-        else:
-            log.info("%s events: none", kind)
-    deck = events.groupby("strip")["time_above_deck_s"].max() if len(events) else pd.Series(dtype=float)
-    if len(deck) and deck.max() > 0:
-        log.warning(
-            "water above the deck at %d strips (up to %.2f s per cycle at strip %d): green water is outside the method",
-            int((deck > 0).sum()), deck.max(), int(deck.idxmax()),
-        )
-    io.write_tables({"slam_events": (events, outputs["events"]), "slam_loads": (loads, outputs["loads"])})
+    return f_bottom, f_momentum, events

@@ -2,7 +2,9 @@
 
 Step 1 of the two-step (IST2) method: the rigid-body heave and pitch of the ship advancing at
 speed U in regular head waves, the relative motion of every section to the water, the vertical
-accelerations and the wave-frequency vertical shear force and bending moment.
+accelerations and the wave-frequency vertical shear force and bending moment. Pure numpy: the
+``transfer_functions`` stage (:mod:`twostep.stages.transfer_functions`) reads the tables, solves
+and writes them; the response of one wave case is :mod:`twostep.response`.
 
 Conventions (DESIGN.md)
 -----------------------
@@ -69,24 +71,17 @@ References
 
 from __future__ import annotations
 
-import logging
 from dataclasses import dataclass
 from typing import Mapping
 
 import numpy as np
-import pandas as pd
 
 from twostep import GRAVITY_M_S2
-from twostep import config as _config
-from twostep import io
 from twostep import waves as _waves
-
-log = logging.getLogger(__name__)
+from twostep.quantities import STATIONS
+from twostep.strips import Strips
 
 FORMULATIONS = ("relative_motion", "stf")
-
-#: Square stations of the Table 3 bending moments: name -> x/L from the AP.
-STATIONS = {"SS2": 0.2, "SS5": 0.5, "SS7.5": 0.75}
 
 #: Units of the transfer functions (amplitude per unit wave amplitude).
 UNITS = {
@@ -102,18 +97,15 @@ UNITS = {
 # --------------------------------------------------------------------------- hull model
 @dataclass(frozen=True)
 class StripHull:
-    """The strip model of the hull with its mass and its sectional coefficients.
+    """The strip model of the hull (:class:`twostep.strips.Strips`) with its mass and sectional coefficients.
 
     Attributes
     ----------
-    x_m, x_aft_m, x_fore_m : ndarray
-        Strip centres and boundaries from the AP [m], contiguous, aft to fore.
-    breadth_m : ndarray
-        Waterline breadth at the design draught [m].
-    area_m2 : ndarray
-        Submerged section area [m^2].
+    strips : Strips
+        The strips, aft to fore, contiguous; ``x_m``, ``x_aft_m``, ``x_fore_m``, ``width_m``,
+        ``breadth_m`` and ``area_m2`` of the hull are theirs.
     mass_kg_m : ndarray
-        Mass per unit length [kg/m].
+        Mass per unit length of every strip [kg/m].
     omega_rad_s : ndarray
         Frequency grid of the sectional coefficients, increasing [rad/s].
     a33_kg_m, b33_kg_m_s : ndarray
@@ -124,11 +116,7 @@ class StripHull:
         Water density [kg/m^3].
     """
 
-    x_m: np.ndarray
-    x_aft_m: np.ndarray
-    x_fore_m: np.ndarray
-    breadth_m: np.ndarray
-    area_m2: np.ndarray
+    strips: Strips
     mass_kg_m: np.ndarray
     omega_rad_s: np.ndarray
     a33_kg_m: np.ndarray
@@ -137,9 +125,34 @@ class StripHull:
     water_density_kg_m3: float
 
     @property
+    def x_m(self) -> np.ndarray:
+        """Strip centres from the AP [m]."""
+        return self.strips.x_m
+
+    @property
+    def x_aft_m(self) -> np.ndarray:
+        """Aft strip boundaries [m]."""
+        return self.strips.x_aft_m
+
+    @property
+    def x_fore_m(self) -> np.ndarray:
+        """Forward strip boundaries [m]."""
+        return self.strips.x_fore_m
+
+    @property
     def width_m(self) -> np.ndarray:
         """Strip widths [m]."""
-        return self.x_fore_m - self.x_aft_m
+        return self.strips.width_m
+
+    @property
+    def breadth_m(self) -> np.ndarray:
+        """Waterline breadth at the design draught [m]."""
+        return self.strips.breadth_m
+
+    @property
+    def area_m2(self) -> np.ndarray:
+        """Submerged section area [m^2]."""
+        return self.strips.area_m2
 
     @property
     def mass_kg(self) -> float:
@@ -164,31 +177,72 @@ class StripHull:
         return np.where(b > 0, self.area_m2 / np.where(b > 0, b, 1.0), 0.0)
 
 
-def _require(df: pd.DataFrame, name: str, cols) -> None:
-    missing = [c for c in cols if c not in df.columns]
-    if missing:
-        raise ValueError(f"{name}: missing column(s) {missing}; expected at least {list(cols)}")
+def _strip_positions(strips: Strips, table_strips, name: str) -> np.ndarray:
+    """Position in ``strips`` of every row's strip number, -1 for a strip the hull does not have."""
+    where = {int(s): i for i, s in enumerate(strips.strip)}
+    try:
+        ids = np.asarray(table_strips).astype(int)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}: the strip column holds non-integer values; expected strip numbers") from None
+    return np.array([where.get(int(s), -1) for s in ids], dtype=int)
+
+
+def _strip_mass(strips: Strips, mass: Mapping, length_m: float) -> np.ndarray:
+    """Mass per unit length of every strip from the mass table (strip, x_m, mass_kg_m) [kg/m]."""
+    j = _strip_positions(strips, mass["strip"], "mass")
+    out = np.full(len(strips), np.nan)
+    x = np.full(len(strips), np.nan)
+    keep = j >= 0
+    out[j[keep]] = np.asarray(mass["mass_kg_m"], float)[keep]
+    x[j[keep]] = np.asarray(mass["x_m"], float)[keep]
+    missing = np.isnan(out)
+    if missing.any():
+        raise ValueError(f"mass: no mass_kg_m for strip(s) {list(strips.strip[missing])}")
+    if np.any(np.abs(x - strips.x_m) > 1e-6 * length_m):
+        raise ValueError("mass: the strip positions x_m differ from those of the sections")
+    return out
+
+
+def _coefficient_grid(strips: Strips, coefficients: Mapping) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The long sectional-coefficient table as a frequency grid and (n_omega, n_strip) arrays."""
+    om = np.asarray(coefficients["omega_rad_s"], float)
+    j = _strip_positions(strips, coefficients["strip"], "sectional_coefficients")
+    keep = j >= 0
+    omega = np.unique(om[keep])
+    i = np.searchsorted(omega, om[keep])[::-1]  # reversed: the first row of a duplicate wins
+    a = np.full((omega.size, len(strips)), np.nan)
+    b = np.full((omega.size, len(strips)), np.nan)
+    a[i, j[keep][::-1]] = np.asarray(coefficients["a33_kg_m"], float)[keep][::-1]
+    b[i, j[keep][::-1]] = np.asarray(coefficients["b33_kg_m_s"], float)[keep][::-1]
+    if np.isnan(a).any() or np.isnan(b).any():
+        raise ValueError(
+            "sectional_coefficients: a33_kg_m or b33_kg_m_s missing for some strip and frequency; "
+            f"expected every strip of the sections ({len(strips)}) at every frequency"
+        )
+    if omega.size < 2:
+        raise ValueError(f"sectional_coefficients: {omega.size} frequency; expected at least 2")
+    return omega, a, b
 
 
 def strip_hull(
-    sections: pd.DataFrame,
-    mass: pd.DataFrame,
-    coefficients: pd.DataFrame,
+    strips: Strips,
+    mass: Mapping,
+    coefficients: Mapping,
     *,
     length_m: float,
     water_density_kg_m3: float,
 ) -> StripHull:
-    """Assemble the strip model from the hull and hydro tables.
+    """Assemble the strip model from the strips, the mass table and the sectional coefficients.
 
     Parameters
     ----------
-    sections : DataFrame
-        ``results/hull/sections.csv``: strip, x_m, x_aft_m, x_fore_m, breadth_m, area_m2.
-    mass : DataFrame
-        ``results/hull/mass.csv``: strip, x_m, mass_kg_m.
-    coefficients : DataFrame
-        ``results/hydro/sectional_coefficients.csv`` (long): strip, omega_rad_s, a33_kg_m,
-        b33_kg_m_s.
+    strips : Strips
+        The strips of ``results/hull/sections.csv`` (:meth:`twostep.strips.Strips.from_columns`).
+    mass : mapping of str to array
+        The ``mass`` table: strip, x_m, mass_kg_m [kg/m].
+    coefficients : mapping of str to array
+        The ``sectional_coefficients`` table (long): strip, omega_rad_s [rad/s], a33_kg_m [kg/m],
+        b33_kg_m_s [kg/(m s)].
     length_m : float
         Lpp [m].
     water_density_kg_m3 : float
@@ -197,53 +251,16 @@ def strip_hull(
     Raises
     ------
     ValueError
-        If a column is missing, the strips are not contiguous, the three tables do not hold the
-        same strips, or a coefficient is missing for a strip and frequency.
+        If the tables do not hold the same strips, a strip position differs, or a coefficient is
+        missing for a strip and frequency.
     """
-    _require(sections, "sections", ["strip", "x_m", "x_aft_m", "x_fore_m", "breadth_m", "area_m2"])
-    _require(mass, "mass", ["strip", "x_m", "mass_kg_m"])
-    _require(coefficients, "sectional_coefficients", ["strip", "omega_rad_s", "a33_kg_m", "b33_kg_m_s"])
-    sec = sections.sort_values("strip").reset_index(drop=True)
-    strips = sec["strip"].to_numpy()
-    x_aft = sec["x_aft_m"].to_numpy(float)
-    x_fore = sec["x_fore_m"].to_numpy(float)
-    if np.any(x_fore <= x_aft):
-        j = int(np.argmax(x_fore <= x_aft))
-        raise ValueError(f"sections: strip {strips[j]} has x_fore_m {x_fore[j]} <= x_aft_m {x_aft[j]}")
-    gap = np.abs(x_fore[:-1] - x_aft[1:])
-    if np.any(gap > 1e-6 * length_m):
-        j = int(np.argmax(gap))
-        raise ValueError(
-            f"sections: strips {strips[j]} and {strips[j + 1]} are not contiguous "
-            f"(x_fore_m {x_fore[j]} != x_aft_m {x_aft[j + 1]}); expected contiguous strips"
-        )
-    m = mass.set_index("strip").reindex(strips)
-    if m["mass_kg_m"].isna().any():
-        raise ValueError(f"mass: no mass_kg_m for strip(s) {list(strips[m['mass_kg_m'].isna().to_numpy()])}")
-    if np.any(np.abs(m["x_m"].to_numpy(float) - sec["x_m"].to_numpy(float)) > 1e-6 * length_m):
-        raise ValueError("mass: the strip positions x_m differ from those of the sections")
-    a = coefficients.pivot_table(index="omega_rad_s", columns="strip", values="a33_kg_m", aggfunc="first")
-    b = coefficients.pivot_table(index="omega_rad_s", columns="strip", values="b33_kg_m_s", aggfunc="first")
-    a = a.reindex(columns=strips)
-    b = b.reindex(columns=strips)
-    if a.isna().to_numpy().any() or b.isna().to_numpy().any():
-        raise ValueError(
-            "sectional_coefficients: a33_kg_m or b33_kg_m_s missing for some strip and frequency; "
-            f"expected every strip of the sections ({len(strips)}) at every frequency"
-        )
-    omega = a.index.to_numpy(float)
-    if omega.size < 2:
-        raise ValueError(f"sectional_coefficients: {omega.size} frequency; expected at least 2")
+    omega, a, b = _coefficient_grid(strips, coefficients)
     return StripHull(
-        x_m=sec["x_m"].to_numpy(float),
-        x_aft_m=x_aft,
-        x_fore_m=x_fore,
-        breadth_m=sec["breadth_m"].to_numpy(float),
-        area_m2=sec["area_m2"].to_numpy(float),
-        mass_kg_m=m["mass_kg_m"].to_numpy(float),
+        strips=strips,
+        mass_kg_m=_strip_mass(strips, mass, length_m),
         omega_rad_s=omega,
-        a33_kg_m=a.to_numpy(float),
-        b33_kg_m_s=b.to_numpy(float),
+        a33_kg_m=a,
+        b33_kg_m_s=b,
         length_m=float(length_m),
         water_density_kg_m3=float(water_density_kg_m3),
     )
@@ -289,6 +306,11 @@ def sectional_coefficients(hull: StripHull, omega_rad_s) -> tuple[np.ndarray, np
 
 
 # --------------------------------------------------------------------------- solution
+def _row(x_m) -> np.ndarray:
+    """Positions as a (1, n_x) row [m]."""
+    return np.atleast_1d(np.asarray(x_m, dtype=float))[None, :]
+
+
 @dataclass(frozen=True)
 class StripSolution:
     """Heave, pitch and distributed loads per unit wave amplitude over a set of wavelengths.
@@ -301,14 +323,10 @@ class StripSolution:
     hull : StripHull
     wavelength_m, wave_number_rad_m, omega_rad_s, omega_e_rad_s : ndarray
         Wavelength [m], wave number [rad/m], wave frequency and encounter frequency [rad/s], (n,).
-    speed_m_s : float
-        Forward speed [m/s].
-    formulation : str
-    smith_correction : bool
-    heave : ndarray
-        Heave at the CG per unit wave amplitude, (n,) complex [m/m].
-    pitch : ndarray
-        Pitch (bow-down) per unit wave amplitude, (n,) complex [rad/m].
+    speed_m_s, formulation, smith_correction : float, str, bool
+        Forward speed [m/s] and the options of :func:`solve`.
+    heave, pitch : ndarray
+        Heave at the CG [m/m] and pitch, bow-down [rad/m], per unit wave amplitude, (n,) complex.
     load_per_length : ndarray
         Net vertical load on the hull per unit length (hydrodynamic, hydrostatic and wave forces
         minus the inertia of the mass), per unit wave amplitude, (n, n_strip) complex [N/m/m].
@@ -334,17 +352,14 @@ class StripSolution:
     impedance: np.ndarray
     excitation: np.ndarray
 
-    def _x(self, x_m) -> np.ndarray:
-        return np.atleast_1d(np.asarray(x_m, dtype=float))[None, :]
-
     def displacement(self, x_m) -> np.ndarray:
         """Vertical displacement s = eta3 - (x - x_G) eta5 of the hull at x, (n, n_x) [m/m]."""
-        xi = self._x(x_m) - self.hull.x_g_m
+        xi = _row(x_m) - self.hull.x_g_m
         return self.heave[:, None] - xi * self.pitch[:, None]
 
     def wave(self, x_m) -> np.ndarray:
         """Incident-wave elevation exp(i k x) at x, (n, n_x) [m/m]."""
-        return np.exp(1j * self.wave_number_rad_m[:, None] * self._x(x_m))
+        return np.exp(1j * self.wave_number_rad_m[:, None] * _row(x_m))
 
     def relative_motion(self, x_m) -> np.ndarray:
         """Relative motion r = s - zeta at x, positive when the hull rises, (n, n_x) [m/m]."""
@@ -368,18 +383,10 @@ class StripSolution:
         return -self.omega_e_rad_s[:, None] ** 2 * self.displacement(x_m)
 
     def sectional_loads(self, x_cut_m) -> tuple[np.ndarray, np.ndarray]:
-        """Vertical shear force and bending moment at the cuts, per unit wave amplitude.
+        """Vertical shear force (n, n_cut) [N/m] and bending moment (n, n_cut) [N m/m] at the cuts.
 
-        Integrated from the FP aft over the piecewise-constant strip loads q:
-        V(x0) = int_{x0}^{x_F} q dx (net upward load on the part forward of the cut) and
-        M(x0) = -int_{x0}^{x_F} (x - x0) q dx (hogging positive), so that dM/dx0 = V.
-
-        Returns
-        -------
-        shear : ndarray
-            (n, n_cut) complex [N/m].
-        moment : ndarray
-            (n, n_cut) complex [N m/m].
+        Per unit wave amplitude, complex; V = int_{x0}^{x_F} q dx and M = -int_{x0}^{x_F} (x - x0) q dx
+        (hogging positive) over the strip loads q (:func:`loads_at_cuts`).
         """
         return sectional_loads(self.hull, self.load_per_length, x_cut_m)
 
@@ -603,22 +610,27 @@ def solve(
     )
 
 
-# --------------------------------------------------------------------------- tables
-def wavelength_grid(length_m: float, linear: Mapping, case_ratios=()) -> np.ndarray:
+# --------------------------------------------------------------------------- outputs
+def wavelength_grid(ratio_min: float, ratio_max: float, n_wavelengths: int, case_ratios=()) -> np.ndarray:
     """lambda/L of the transfer functions: the linear grid plus the case values exactly, sorted.
 
     Parameters
     ----------
-    length_m : float
-        Lpp [m] (unused except for validation).
-    linear : mapping
-        ``linear`` section of the configuration (wavelength_over_length_min/max, n_wavelengths).
+    ratio_min, ratio_max : float
+        First and last lambda/L of the uniform grid (``linear.wavelength_over_length_min/max``) [-].
+    n_wavelengths : int
+        Points of the uniform grid (``linear.n_wavelengths``).
     case_ratios : iterable of float
-        lambda/L of the wave cases.
+        lambda/L of the wave cases; a grid point within 1e-9 (relative) of one is replaced by it.
+
+    Returns
+    -------
+    ndarray
+        lambda/L, increasing [-].
     """
-    lo = float(linear["wavelength_over_length_min"])
-    hi = float(linear["wavelength_over_length_max"])
-    n = int(linear["n_wavelengths"])
+    lo = float(ratio_min)
+    hi = float(ratio_max)
+    n = int(n_wavelengths)
     if not (0 < lo < hi):
         raise ValueError(
             f"linear.wavelength_over_length_min = {lo!r}, _max = {hi!r}: expected 0 < min < max"
@@ -636,47 +648,11 @@ def output_positions(hull: StripHull) -> dict[str, np.ndarray]:
     L = hull.length_m
     rel = np.unique(np.concatenate([[0.0, L], hull.x_m]))
     acc = np.array([0.0, 0.5 * L, L])
-    bounds = np.concatenate([hull.x_aft_m[:1], hull.x_fore_m])
+    bounds = hull.strips.edges_m
     stations = np.array([f * L for f in STATIONS.values()])
     cuts = np.concatenate([bounds, stations])
     cuts = np.unique(np.round(cuts, 9))
     return {"relative_motion": rel, "vertical_acceleration": acc, "cuts": cuts}
-
-
-def transfer_function_table(sol: StripSolution) -> pd.DataFrame:
-    """Long table of the transfer functions (see the ``transfer_functions`` table in io)."""
-    hull = sol.hull
-    pos = output_positions(hull)
-    shear, moment = sol.sectional_loads(pos["cuts"])
-    blocks = [
-        ("heave", np.full(1, hull.x_g_m), sol.heave[:, None]),
-        ("pitch", np.full(1, hull.x_g_m), sol.pitch[:, None]),
-        ("relative_motion", pos["relative_motion"], sol.relative_motion(pos["relative_motion"])),
-        ("vertical_acceleration", pos["vertical_acceleration"], sol.acceleration(pos["vertical_acceleration"])),
-        ("shear_force", pos["cuts"], shear),
-        ("bending_moment", pos["cuts"], moment),
-    ]
-    n = sol.wavelength_m.size
-    frames = []
-    for name, x, val in blocks:
-        nx = x.size
-        frames.append(
-            pd.DataFrame(
-                {
-                    "wavelength_over_length": np.repeat(sol.wavelength_m / hull.length_m, nx),
-                    "wavelength_m": np.repeat(sol.wavelength_m, nx),
-                    "omega_rad_s": np.repeat(sol.omega_rad_s, nx),
-                    "encounter_omega_rad_s": np.repeat(sol.omega_e_rad_s, nx),
-                    "quantity": name,
-                    "x_m": np.tile(x, n),
-                    "amplitude": np.abs(val).ravel(),
-                    "unit": UNITS[name],
-                    "phase_deg": np.degrees(np.angle(val)).ravel(),
-                }
-            )
-        )
-    df = pd.concat(frames, ignore_index=True)
-    return df.sort_values(["wavelength_over_length", "quantity", "x_m"], kind="stable").reset_index(drop=True)
 
 
 def closure_residuals(sol: StripSolution) -> dict[str, np.ndarray]:
@@ -697,355 +673,3 @@ def still_water_bending_moment(hull: StripHull, x_cut_m) -> np.ndarray:
     """
     q = GRAVITY_M_S2 * (hull.water_density_kg_m3 * hull.area_m2 - hull.mass_kg_m)
     return sectional_loads(hull, q[None, :], x_cut_m)[1][0]
-
-
-# --------------------------------------------------------------------------- stage entries
-def _hydrostatic(df: pd.DataFrame, name: str) -> float | None:
-    rows = df.loc[df["quantity"] == name, "value"]
-    return float(rows.iloc[0]) if len(rows) else None
-
-
-def _check_hull(hull: StripHull, hydrostatics: pd.DataFrame | None, ship: Mapping) -> None:
-    L = hull.length_m
-    log.info(
-        "strip model: %d strips of %.4f m, mass %.6g kg, x_G %.4f m from AP, pitch gyradius %.4f m = %.4f L",
-        hull.x_m.size, float(np.mean(hull.width_m)), hull.mass_kg, hull.x_g_m, hull.pitch_gyradius_m,
-        hull.pitch_gyradius_m / L,
-    )
-    k_cfg = ship.get("pitch_gyradius_over_length")
-    if k_cfg is not None and abs(hull.pitch_gyradius_m / L - k_cfg) > 0.01 * k_cfg:
-        log.warning(
-            "pitch gyradius of the mass distribution %.4f L differs from ship.pitch_gyradius_over_length %.4f",
-            hull.pitch_gyradius_m / L, k_cfg,
-        )
-    buoyancy = hull.water_density_kg_m3 * float(np.sum(hull.area_m2 * hull.width_m))
-    x_b = float(np.sum(hull.area_m2 * hull.x_m * hull.width_m) / np.sum(hull.area_m2 * hull.width_m))
-    log.info("strip displacement %.6g kg (mass/displacement %.6f), LCB %.4f m (x_G - LCB %.3g m)",
-             buoyancy, hull.mass_kg / buoyancy, x_b, hull.x_g_m - x_b)
-    if hydrostatics is not None:
-        disp = _hydrostatic(hydrostatics, "displacement")
-        gml = _hydrostatic(hydrostatics, "gm_l")
-        if disp is not None and gml is not None:
-            c55_strip = hull.water_density_kg_m3 * GRAVITY_M_S2 * float(
-                np.sum(hull.breadth_m * (hull.x_m - hull.x_g_m) ** 2 * hull.width_m)
-            )
-            c55_gml = GRAVITY_M_S2 * disp * gml
-            log.info(
-                "pitch restoring: strip rho g sum b (x-x_G)^2 dx = %.6g N m/rad (used), rho g V GM_L = %.6g "
-                "(ratio %.4f; the difference rho g V (KB - KG) is the tilt of weight and buoyancy, which "
-                "the vertical sectional-load model leaves out)", c55_strip, c55_gml, c55_strip / c55_gml,
-            )
-
-
-def read_hull(inputs: Mapping, ship: Mapping) -> tuple[StripHull, pd.DataFrame | None]:
-    """Read the strip model from the ``sections``, ``mass`` and ``coefficients`` input files."""
-    sections = pd.read_csv(inputs["sections"], comment="#")
-    mass = pd.read_csv(inputs["mass"], comment="#")
-    coefficients = pd.read_csv(inputs["coefficients"], comment="#")
-    hydro = pd.read_csv(inputs["hydrostatics"], comment="#") if inputs.get("hydrostatics") else None
-    hull = strip_hull(
-        sections, mass, coefficients, length_m=float(ship["length_m"]),
-        water_density_kg_m3=float(ship.get("water_density_kg_m3", 1025.0)),
-    )
-    return hull, hydro
-
-
-def _speed(ship: Mapping, speed: Mapping) -> float:
-    return _config.ship_speed({"ship": dict(ship), "speed": dict(speed)})
-
-
-def run_transfer_functions(
-    inputs: Mapping,
-    outputs: Mapping,
-    *,
-    linear: Mapping,
-    ship: Mapping,
-    speed: Mapping,
-    case_wavelength_over_length=(),
-) -> StripSolution:
-    """Stage ``transfer_functions``: strip theory over the wavelength grid -> transfer_functions.csv.
-
-    Parameters
-    ----------
-    inputs : mapping
-        ``sections``, ``mass``, ``coefficients`` (sectional_coefficients.csv) and optionally
-        ``hydrostatics`` (for the logged consistency checks).
-    outputs : mapping
-        ``transfer_functions``: the CSV to write.
-    linear, ship, speed : mapping
-        Configuration sections.
-    case_wavelength_over_length : sequence of float
-        lambda/L of the wave cases (``waves.wavelength_over_length``), added to the grid exactly.
-    """
-    hull, hydro = read_hull(inputs, ship)
-    _check_hull(hull, hydro, ship)
-    ratios = wavelength_grid(hull.length_m, linear, case_wavelength_over_length)
-    U = _speed(ship, speed)
-    sol = solve(
-        hull, ratios * hull.length_m, speed_m_s=U, formulation=linear.get("formulation", "relative_motion"),
-        smith_correction=bool(linear.get("smith_correction", False)),
-    )
-    res = closure_residuals(sol)
-    log.info(
-        "U = %.4f m/s (Fn %.3f), %s formulation, Smith correction %s, %d wavelengths lambda/L %.3f-%.3f",
-        U, speed["froude_number"], sol.formulation, sol.smith_correction, ratios.size, ratios[0], ratios[-1],
-    )
-    log.info("closure at the aft end: max |V|/peak %.3g, max |M|/peak %.3g", res["shear"].max(), res["moment"].max())
-    if max(res["shear"].max(), res["moment"].max()) > 0.01:
-        log.warning("sectional loads do not close: residual above 1 % of the peak")
-    msw = still_water_bending_moment(hull, [0.5 * hull.length_m])[0]
-    log.info("still-water bending moment amidships (not in the wave values): %.6g kN m (hogging +)", msw / 1e3)
-    io.write_table(transfer_function_table(sol), outputs["transfer_functions"], "transfer_functions")
-    return sol
-
-
-def transfer_function(tf: pd.DataFrame, wavelength_over_length: float, quantity: str, x_m=None):
-    """Complex amplitude per unit wave amplitude of a quantity, read from the transfer-function table.
-
-    Parameters
-    ----------
-    tf : DataFrame
-        The ``transfer_functions`` table (:func:`transfer_function_table`).
-    wavelength_over_length : float
-        lambda/L; must be one of the table's wavelengths (the case wavelengths are, exactly).
-    quantity : str
-        One of :data:`UNITS` (heave, pitch, relative_motion, vertical_acceleration, shear_force,
-        bending_moment).
-    x_m : array_like, optional
-        Positions from the AP [m]. Tabulated positions are returned as written; others inside the
-        tabulated range are interpolated linearly in x (real and imaginary parts). ``None`` returns
-        the first (for heave and pitch the only) value.
-
-    Returns
-    -------
-    complex or ndarray
-        Q with Q(t) = Re[Q A e^{i omega_e t}], phase referred to the wave crest at the AP.
-
-    Raises
-    ------
-    ValueError
-        If the wavelength or quantity is not in the table, or a position lies outside its range.
-    """
-    ratio = float(wavelength_over_length)
-    sel = tf[(np.abs(tf["wavelength_over_length"] - ratio) <= 1e-9 * ratio) & (tf["quantity"] == quantity)]
-    if sel.empty:
-        raise ValueError(
-            f"transfer functions: no {quantity!r} at wavelength_over_length {ratio!r}; the grid must "
-            "include every case wavelength (rerun the transfer_functions rule)"
-        )
-    sel = sel.sort_values("x_m", kind="stable")
-    val = sel["amplitude"].to_numpy() * np.exp(1j * np.radians(sel["phase_deg"].to_numpy()))
-    if x_m is None:
-        return complex(val[0])
-    xs = sel["x_m"].to_numpy(float)
-    x = np.atleast_1d(np.asarray(x_m, dtype=float))
-    tol = 1e-6 * max(1.0, float(np.max(np.abs(xs))))
-    bad = (x < xs[0] - tol) | (x > xs[-1] + tol)
-    if np.any(bad):
-        raise ValueError(
-            f"transfer functions: {quantity!r} at x_m = {x[bad][0]!r} lies outside the tabulated range "
-            f"[{xs[0]}, {xs[-1]}] m"
-        )
-    out = np.interp(x, xs, val.real) + 1j * np.interp(x, xs, val.imag)
-    exact = np.abs(xs[None, :] - x[:, None]) <= tol
-    hit = exact.any(axis=1)
-    out[hit] = val[np.argmax(exact[hit], axis=1)]
-    return out
-
-
-@dataclass(frozen=True)
-class CaseResponse:
-    """Complex amplitudes (per unit wave amplitude) of one wave case, from the transfer functions."""
-
-    wavelength_m: float
-    height_m: float
-    wave_number_rad_m: float
-    omega_rad_s: float
-    omega_e_rad_s: float
-    speed_m_s: float
-    x_g_m: float
-    length_m: float
-    heave: complex
-    pitch: complex
-    vbm: dict  # station name -> complex [N m/m]
-
-    def displacement(self, x):
-        return self.heave - (np.asarray(x, float) - self.x_g_m) * self.pitch
-
-    def wave(self, x):
-        return np.exp(1j * self.wave_number_rad_m * np.asarray(x, float))
-
-    def relative_motion(self, x):
-        return self.displacement(x) - self.wave(x)
-
-    def relative_velocity(self, x):
-        return (1j * self.omega_e_rad_s * self.displacement(x) + self.speed_m_s * self.pitch
-                - 1j * self.omega_rad_s * self.wave(x))
-
-    def acceleration(self, x):
-        return -self.omega_e_rad_s**2 * self.displacement(x)
-
-
-def case_response(tf: pd.DataFrame, *, case: Mapping, ship: Mapping, speed: Mapping) -> CaseResponse:
-    """Complex amplitudes of a wave case read from the transfer-function table."""
-    L = float(ship["length_m"])
-    ratio = float(case["wavelength_over_length"])
-    lam = ratio * L
-    U = _speed(ship, speed)
-    heave_rows = tf[(np.abs(tf["wavelength_over_length"] - ratio) <= 1e-9 * ratio) & (tf["quantity"] == "heave")]
-    if heave_rows.empty:
-        transfer_function(tf, ratio, "heave")
-    we_table = float(heave_rows["encounter_omega_rad_s"].iloc[0])
-    we = float(_waves.encounter_frequency(lam, U))
-    if abs(we_table - we) > 1e-6 * we:
-        raise ValueError(
-            f"transfer functions: encounter frequency {we_table} rad/s at lambda/L {ratio} differs from "
-            f"{we} rad/s of speed.froude_number {speed['froude_number']}; rerun transfer_functions"
-        )
-    vbm = {name: complex(transfer_function(tf, ratio, "bending_moment", [f * L])[0]) for name, f in STATIONS.items()}
-    return CaseResponse(
-        wavelength_m=lam,
-        height_m=float(case["height_m"]),
-        wave_number_rad_m=float(_waves.wave_number(lam)),
-        omega_rad_s=float(_waves.wave_frequency(lam)),
-        omega_e_rad_s=we,
-        speed_m_s=U,
-        x_g_m=float(heave_rows["x_m"].iloc[0]),
-        length_m=L,
-        heave=transfer_function(tf, ratio, "heave"),
-        pitch=transfer_function(tf, ratio, "pitch"),
-        vbm=vbm,
-    )
-
-
-def time_axis(omega_e_rad_s: float, n_periods: int, time_step_s: float) -> np.ndarray:
-    """Times 0, dt, ... up to n_periods encounter periods [s]."""
-    if time_step_s <= 0 or not np.isfinite(time_step_s):
-        raise ValueError(f"linear.time_step_s = {time_step_s!r}: expected a value > 0 [s]")
-    if n_periods < 1:
-        raise ValueError(f"linear.n_periods = {n_periods!r}: expected at least 1")
-    duration = n_periods * 2 * np.pi / omega_e_rad_s
-    n = int(np.floor(duration / time_step_s + 1e-9)) + 1
-    return np.arange(n) * time_step_s
-
-
-def phase_origin(pitch: complex) -> float:
-    """Phase theta0 [rad] such that pitch(t) = Re[P e^{i(omega_e t + theta0)}] crosses zero bow-up at t = 0.
-
-    Pitch is positive bow-down, so the bow-up crossing is pitch decreasing through zero:
-    P e^{i theta0} = i |P|, i.e. pitch(t) = -|P| A sin(omega_e t).
-    """
-    return float(np.pi / 2 - np.angle(pitch))
-
-
-def case_tables(resp: CaseResponse, *, n_periods: int, time_step_s: float, strip_x_m, strip_ids):
-    """Time histories, bow relative motions and summary of one case.
-
-    Returns
-    -------
-    linear, relative_motion, summary : DataFrame
-        The ``linear``, ``relative_motion`` and ``summary`` tables (io).
-    """
-    A = resp.height_m / 2.0
-    L = resp.length_m
-    t = time_axis(resp.omega_e_rad_s, n_periods, time_step_s)
-    rot = np.exp(1j * (resp.omega_e_rad_s * t + phase_origin(resp.pitch)))
-
-    def hist(c):
-        return np.real(np.asarray(c)[..., None] * A * rot)
-
-    x_fp, x_mid, x_ap = L, 0.5 * L, 0.0
-    lin = pd.DataFrame(
-        {
-            "t_s": t,
-            "wave_fp_m": hist(resp.wave(x_fp)),
-            "wave_ss5_m": hist(resp.wave(x_mid)),
-            "wave_ap_m": hist(resp.wave(x_ap)),
-            "heave_m": hist(resp.heave),
-            "pitch_deg": np.degrees(hist(resp.pitch)),
-            "relative_motion_fp_m": hist(resp.relative_motion(x_fp)),
-            "relative_motion_ap_m": hist(resp.relative_motion(x_ap)),
-            "acceleration_fp_m_s2": hist(resp.acceleration(x_fp)),
-            "acceleration_ss5_m_s2": hist(resp.acceleration(x_mid)),
-            "acceleration_ap_m_s2": hist(resp.acceleration(x_ap)),
-            "vbm_ss2_knm": hist(resp.vbm["SS2"]) / 1e3,
-            "vbm_ss5_knm": hist(resp.vbm["SS5"]) / 1e3,
-            "vbm_ss75_knm": hist(resp.vbm["SS7.5"]) / 1e3,
-        }
-    )
-    xs = np.asarray(strip_x_m, float)
-    ids = np.asarray(strip_ids)
-    bow = xs >= 0.5 * L - 1e-9
-    xb, ib = xs[bow], ids[bow]
-    r = hist(resp.relative_motion(xb))  # (n_bow, n_t)
-    v = hist(resp.relative_velocity(xb))
-    rel = pd.DataFrame(
-        {
-            "t_s": np.tile(t, xb.size),
-            "strip": np.repeat(ib, t.size),
-            "x_m": np.repeat(xb, t.size),
-            "relative_motion_m": r.ravel(),
-            "relative_velocity_m_s": v.ravel(),
-        }
-    )
-    da = 2.0 * A
-    summary = pd.DataFrame(
-        {
-            "item": ["PITCH", "RwFP", "RwAP", "VaFP", "VaAP", "VBM7.5", "VBM5", "VBM2"],
-            "linear": [
-                np.degrees(da * abs(resp.pitch)),
-                da * abs(resp.relative_motion(x_fp)),
-                da * abs(resp.relative_motion(x_ap)),
-                da * abs(resp.acceleration(x_fp)),
-                da * abs(resp.acceleration(x_ap)),
-                da * abs(resp.vbm["SS7.5"]) / 1e3,
-                da * abs(resp.vbm["SS5"]) / 1e3,
-                da * abs(resp.vbm["SS2"]) / 1e3,
-            ],
-            "unit": ["deg", "m", "m", "m/s^2", "m/s^2", "kN m", "kN m", "kN m"],
-        }
-    )
-    return lin, rel, summary
-
-
-def run_case(
-    inputs: Mapping,
-    outputs: Mapping,
-    *,
-    linear: Mapping,
-    ship: Mapping,
-    speed: Mapping,
-    case: Mapping,
-) -> CaseResponse:
-    """Stage ``linear`` for one wave case: time histories, bow relative motions and summary.
-
-    Parameters
-    ----------
-    inputs : mapping
-        ``transfer_functions`` (CSV of :func:`run_transfer_functions`) and ``sections``.
-    outputs : mapping
-        ``linear``, ``relative_motion``, ``summary``: the CSVs to write.
-    linear, ship, speed : mapping
-        Configuration sections (``linear.n_periods``, ``linear.time_step_s``).
-    case : mapping
-        The case of :func:`twostep.config.cases`: wavelength_over_length, height_m, ...
-    """
-    for key in ("wavelength_over_length", "height_m"):
-        if key not in case:
-            raise ValueError(f"case parameters: missing {key!r}; expected those of twostep.config.cases")
-    tf = io.read_table(inputs["transfer_functions"], "transfer_functions")
-    sections = pd.read_csv(inputs["sections"], comment="#")
-    resp = case_response(tf, case=case, ship=ship, speed=speed)
-    lin, rel, summary = case_tables(
-        resp, n_periods=int(linear["n_periods"]), time_step_s=float(linear["time_step_s"]),
-        strip_x_m=sections["x_m"].to_numpy(float), strip_ids=sections["strip"].to_numpy(),
-    )
-    log.info(
-        "case lambda/L %.3f, H %.4f m: omega_e %.4f rad/s, T_e %.4f s, %d time steps; double amplitudes: %s",
-        case["wavelength_over_length"], case["height_m"], resp.omega_e_rad_s, 2 * np.pi / resp.omega_e_rad_s,
-        len(lin), ", ".join(f"{i} {v:.4g} {u}" for i, v, u in summary.itertuples(index=False)),
-    )
-    io.write_table(lin, outputs["linear"], "linear")
-    io.write_table(rel, outputs["relative_motion"], "relative_motion")
-    io.write_table(summary, outputs["summary"], "summary_linear")
-    return resp

@@ -12,16 +12,9 @@ acceleration of the whipping modes (elastic vibration and the rigid inertia reli
 
 from __future__ import annotations
 
-import logging
-
 import numpy as np
-import pandas as pd
 
-from twostep import io
-
-log = logging.getLogger(__name__)
-
-VBM_ITEMS = {"VBM7.5": "ss75", "VBM5": "ss5", "VBM2": "ss2"}
+from twostep.quantities import ITEMS, STATION_KEYS, VBM_STATIONS
 
 
 def last_period(t_s: np.ndarray, period_s: float) -> np.ndarray:
@@ -34,72 +27,61 @@ def double_amplitude(values: np.ndarray) -> float:
     return float(np.max(values) - np.min(values))
 
 
-def summary_table(linear: pd.DataFrame, summary_linear: pd.DataFrame, total: pd.DataFrame, acc_two_step: dict, mask: np.ndarray) -> pd.DataFrame:
-    """The ``summary`` table: Table 3 items, linear and two-step, and hogging/sagging peaks of the moments."""
-    lin = summary_linear.set_index("item")
+def summary_rows(linear_items: dict, linear: dict, total: dict, acc_two_step: dict, mask: np.ndarray) -> list[tuple]:
+    """Rows (item, linear, two_step, unit) of the ``summary`` table.
+
+    Parameters
+    ----------
+    linear_items : dict
+        Item -> double amplitude of the linear response (the ``summary_linear`` table).
+    linear : dict
+        Columns of the ``linear`` time histories (``acceleration_fp_m_s2``, ``acceleration_ap_m_s2``).
+    total : dict
+        Columns of the ``total`` table (``vbm_ss5_linear_knm``, ``vbm_ss5_total_knm``, ...).
+    acc_two_step : dict
+        ``VaFP``, ``VaAP`` -> acceleration of the whipping modes at the FP and AP [m/s^2].
+    mask : ndarray of bool
+        Samples of the steady cycle (:func:`last_period`).
+
+    Returns
+    -------
+    list of tuple
+        Table 3 items, linear and two-step, and the hogging and sagging peaks of the moments.
+    """
     rows = []
     for item in ("PITCH", "RwFP", "RwAP"):
-        rows.append((item, lin.loc[item, "linear"], lin.loc[item, "linear"], lin.loc[item, "unit"]))
+        rows.append((item, linear_items[item], linear_items[item], ITEMS[item]))
     for item, col in (("VaFP", "acceleration_fp_m_s2"), ("VaAP", "acceleration_ap_m_s2")):
-        two = double_amplitude((linear[col].to_numpy() + acc_two_step[item])[mask])
-        rows.append((item, lin.loc[item, "linear"], two, "m/s^2"))
-    for item, key in VBM_ITEMS.items():
-        tot = total[f"vbm_{key}_total_knm"].to_numpy()[mask]
-        lin_v = total[f"vbm_{key}_linear_knm"].to_numpy()[mask]
-        rows.append((item, lin.loc[item, "linear"], double_amplitude(tot), "kN m"))
-        rows.append((f"{item}_hogging", max(lin_v.max(), 0.0), max(tot.max(), 0.0), "kN m"))
-        rows.append((f"{item}_sagging", max(-lin_v.min(), 0.0), max(-tot.min(), 0.0), "kN m"))
-    return pd.DataFrame(rows, columns=io.columns("summary"))
+        two = double_amplitude((linear[col] + acc_two_step[item])[mask])
+        rows.append((item, linear_items[item], two, ITEMS[item]))
+    for item, station in VBM_STATIONS.items():
+        key = STATION_KEYS[station]
+        tot = total[f"vbm_{key}_total_knm"][mask]
+        lin_v = total[f"vbm_{key}_linear_knm"][mask]
+        rows.append((item, linear_items[item], double_amplitude(tot), ITEMS[item]))
+        rows.append((f"{item}_hogging", max(lin_v.max(), 0.0), max(tot.max(), 0.0), ITEMS[item]))
+        rows.append((f"{item}_sagging", max(-lin_v.min(), 0.0), max(-tot.min(), 0.0), ITEMS[item]))
+    return rows
 
 
-def run(inputs: dict, outputs: dict, *, ship: dict, speed: dict, case: dict) -> None:
-    """The superpose stage of one case.
+def envelope(linear_cut_knm: np.ndarray, whipping_cut_knm: np.ndarray) -> dict[str, np.ndarray]:
+    """Largest hogging and sagging moment at every cut over the steady cycle, linear and total.
 
-    ``inputs``: ``linear``, ``summary_linear``, ``transfer_functions``, ``whipping``,
-    ``whipping_sections``. ``outputs``: ``total``, ``summary``,
-    ``envelope``.
+    Parameters
+    ----------
+    linear_cut_knm, whipping_cut_knm : ndarray, shape (n_cut, n_t)
+        Wave-frequency and whipping moment at the cuts over the steady cycle [kN m].
+
+    Returns
+    -------
+    dict
+        ``hogging_linear_knm``, ``sagging_linear_knm``, ``hogging_total_knm``,
+        ``sagging_total_knm`` (n_cut,), positive magnitudes [kN m].
     """
-    from twostep import strip
-
-    linear = io.read_table(inputs["linear"], "linear")
-    whip = io.read_table(inputs["whipping"], "whipping")
-    t = linear["t_s"].to_numpy(float)
-    if len(whip) != len(t) or np.abs(whip["t_s"].to_numpy(float) - t).max() > 1e-9:
-        raise ValueError(f"{inputs['whipping']}: its time axis differs from that of {inputs['linear']}")
-    tf = io.read_table(inputs["transfer_functions"], "transfer_functions")
-    resp = strip.case_response(tf, case=case, ship=ship, speed=speed)
-    period = 2 * np.pi / resp.omega_e_rad_s
-    mask = last_period(t, period)
-
-    total = pd.DataFrame({"t_s": t})
-    for key in ("ss2", "ss5", "ss75"):
-        total[f"vbm_{key}_linear_knm"] = linear[f"vbm_{key}_knm"]
-        total[f"vbm_{key}_whipping_knm"] = whip[f"vbm_{key}_knm"]
-        total[f"vbm_{key}_total_knm"] = linear[f"vbm_{key}_knm"] + whip[f"vbm_{key}_knm"]
-
-    acc = {"VaFP": whip["acceleration_fp_m_s2"].to_numpy(), "VaAP": whip["acceleration_ap_m_s2"].to_numpy()}
-    summary = summary_table(linear, io.read_table(inputs["summary_linear"], "summary_linear"), total, acc, mask)
-
-    # envelope along the hull: linear VBM at every cut from the transfer functions, plus whipping
-    sections = io.read_table(inputs["whipping_sections"], "whipping_sections")
-    cuts = np.sort(sections["x_m"].unique())
-    lin_amp = strip.transfer_function(tf, case["wavelength_over_length"], "bending_moment", cuts)
-    rot = np.exp(1j * (resp.omega_e_rad_s * t[mask] + strip.phase_origin(resp.pitch)))
-    lin_cut = np.real(lin_amp[:, None] * (case["height_m"] / 2) * rot[None, :]) / 1e3  # (n_cut, nt_last)
-    wm = sections.pivot(index="t_s", columns="x_m", values="vbm_knm").loc[:, cuts].to_numpy().T[:, mask]
-    tot_cut = lin_cut + wm
-    envelope = pd.DataFrame(
-        {
-            "x_m": cuts,
-            "hogging_linear_knm": np.maximum(lin_cut.max(axis=1), 0.0),
-            "sagging_linear_knm": np.maximum(-lin_cut.min(axis=1), 0.0),
-            "hogging_total_knm": np.maximum(tot_cut.max(axis=1), 0.0),
-            "sagging_total_knm": np.maximum(-tot_cut.min(axis=1), 0.0),
-        }
-    )
-    s = summary.set_index("item")
-    log.info(
-        "VBM5 double amplitude: linear %.4g kN m, two-step %.4g kN m (hogging %.4g, sagging %.4g)",
-        s.loc["VBM5", "linear"], s.loc["VBM5", "two_step"], s.loc["VBM5_hogging", "two_step"], s.loc["VBM5_sagging", "two_step"],
-    )
-    io.write_tables({"total": (total, outputs["total"]), "summary": (summary, outputs["summary"]), "envelope": (envelope, outputs["envelope"])})
+    tot = linear_cut_knm + whipping_cut_knm
+    return {
+        "hogging_linear_knm": np.maximum(linear_cut_knm.max(axis=1), 0.0),
+        "sagging_linear_knm": np.maximum(-linear_cut_knm.min(axis=1), 0.0),
+        "hogging_total_knm": np.maximum(tot.max(axis=1), 0.0),
+        "sagging_total_knm": np.maximum(-tot.min(axis=1), 0.0),
+    }

@@ -38,7 +38,7 @@ class Table:
 TABLES: dict[str, Table] = {}
 
 #: Significant digits of the time-history tables.
-HISTORY_DIGITS = 10
+HISTORY_DIGITS = 11
 
 
 def _table(key: str, path: str, description: str, columns: dict[str, str], optional=(), digits=None, option=None) -> Table:
@@ -213,7 +213,8 @@ _table(
     "Complex amplitudes per unit wave amplitude of the linear response of the case at the "
     "positions step 2 needs (long format): relative motion r and relative velocity Dr/Dt at "
     "every strip centre with x_m >= 0.5 L (the forebody range of the slamming stage), and the "
-    "bending moment at every strip boundary. Phases are referred to the wave crest at the AP, as "
+    "bending moment at every cut of the transfer functions (every strip boundary and SS2, SS5, "
+    "SS7.5). Phases are referred to the wave crest at the AP, as "
     "in transfer_functions.csv; with case.csv they give the histories of linear.csv.",
     {
         "quantity": "relative_motion, relative_velocity or bending_moment",

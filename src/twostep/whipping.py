@@ -7,8 +7,8 @@ The slam loads f(x, t) per unit length are projected onto the wet modes of the h
           \\qquad Q_r(t) = \\int f(x, t)\\,\\phi_r(x)\\,dx
 
 is integrated exactly for a load that is piecewise linear in time (first-order hold: the
-state-transition matrix of each mode from :func:`scipy.linalg.expm`; ``scipy.signal.lsim`` does
-the same but costs two seconds of import in every job). The whipping shear force and
+state-transition matrix of each mode from the matrix exponential :func:`expm`, a few lines of
+numpy that spare every job the import of scipy; ``scipy.signal.lsim`` does the same). The whipping shear force and
 bending moment at a cut follow by force summation over the hull forward of the cut: slam load
 minus the inertia of the wet mass, :math:`q(x,t) = f(x,t) - (m(x) + J m_\\infty(x))\\,\\ddot w(x,t)`
 with :math:`\\ddot w = \\sum_r \\ddot q_r \\phi_r`. The rigid modes give the quasi-static
@@ -35,10 +35,7 @@ import logging
 import math
 
 import numpy as np
-import pandas as pd
-from scipy import linalg
 
-from twostep import io
 from twostep.strip import loads_at_cuts
 
 log = logging.getLogger(__name__)
@@ -91,6 +88,49 @@ def modal_forces(load_n_m: np.ndarray, shapes: np.ndarray, width_m: np.ndarray) 
     return np.asarray(load_n_m) @ (np.asarray(shapes) * np.asarray(width_m)).T
 
 
+#: Coefficients of the [13/13] Pade approximant of exp and its bound theta_13 (Higham 2005, table 2.3).
+_PADE13 = (
+    64764752532480000.0, 32382376266240000.0, 7771770303897600.0, 1187353796428800.0, 129060195264000.0,
+    10559470521600.0, 670442572800.0, 33522128640.0, 1323241920.0, 40840800.0, 960960.0, 16380.0, 182.0, 1.0,
+)
+_THETA13 = 5.371920351148152
+
+
+def expm(a: np.ndarray) -> np.ndarray:
+    """Matrix exponential of a small square matrix by scaling and squaring of the [13/13] Pade approximant.
+
+    Parameters
+    ----------
+    a : ndarray, shape (n, n)
+
+    Returns
+    -------
+    ndarray, shape (n, n)
+        exp(a), to about the round-off of its entries (the algorithm of ``scipy.linalg.expm``
+        without its lower-order shortcuts; the whipping stage's matrices are 2x2 to 4x4).
+
+    References
+    ----------
+    .. [1] Higham, N.J., 2005. The scaling and squaring method for the matrix exponential
+       revisited. SIAM J. Matrix Anal. Appl. 26(4), 1179-1193.
+    """
+    a = np.asarray(a, float)
+    norm = float(np.max(np.sum(np.abs(a), axis=0))) if a.size else 0.0
+    s = max(0, int(np.ceil(np.log2(norm / _THETA13)))) if norm > _THETA13 else 0
+    a = a / 2.0**s
+    b = _PADE13
+    eye = np.eye(a.shape[0])
+    a2 = a @ a
+    a4 = a2 @ a2
+    a6 = a2 @ a4
+    u = a @ (a6 @ (b[13] * a6 + b[11] * a4 + b[9] * a2) + b[7] * a6 + b[5] * a4 + b[3] * a2 + b[1] * eye)
+    v = a6 @ (b[12] * a6 + b[10] * a4 + b[8] * a2) + b[6] * a6 + b[4] * a4 + b[2] * a2 + b[0] * eye
+    r = np.linalg.solve(v - u, v + u)
+    for _ in range(s):
+        r = r @ r
+    return r
+
+
 def _state_space(omega_rad_s: float, zeta: float, mass_kg: float):
     a = np.array([[0.0, 1.0], [-(omega_rad_s**2), -2.0 * zeta * omega_rad_s]])
     b = np.array([0.0, 1.0 / mass_kg])
@@ -109,7 +149,7 @@ def first_order_hold(a: np.ndarray, b: np.ndarray, dt: float) -> tuple[np.ndarra
     m[:n, :n] = a * dt
     m[:n, n] = b * dt
     m[n, n + 1] = 1.0
-    e = linalg.expm(m)
+    e = expm(m)
     phi, gam1, gam2 = e[:n, :n], e[:n, n], e[:n, n + 1]
     return phi, gam1 - gam2, gam2
 
@@ -214,7 +254,7 @@ def periodic_initial_states(
     for r in range(forces.shape[1]):
         a, _ = _state_space(float(np.atleast_1d(omega_rad_s)[r]), float(np.atleast_1d(zeta)[r]), float(np.atleast_1d(mass_kg)[r]))
         yn = np.array([np.interp(tn, t_s, q[:, r]), np.interp(tn, t_s, qd[:, r])])
-        out[r] = linalg.solve(np.eye(2) - linalg.expm(a * n * period_s), yn)
+        out[r] = np.linalg.solve(np.eye(2) - expm(a * n * period_s), yn)
     return out
 
 
@@ -323,123 +363,3 @@ def strip_consistent_modes(shapes: np.ndarray, strip_mass_kg: np.ndarray, *, n_r
         for k in range(n_rigid):
             out[r] -= (np.sum(strip_mass_kg * out[r] * out[k]) / np.sum(strip_mass_kg * out[k] ** 2)) * out[k]
     return out, np.sum(strip_mass_kg * out**2, axis=1)
-
-
-# ------------------------------------------------------------------------------ stage
-STATIONS = {"ss2": 0.2, "ss5": 0.5, "ss75": 0.75}
-
-
-def slam_load_matrix(loads: pd.DataFrame, strips: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Times and total slam load per unit length (nt, n_strips) [N/m] from the ``slam_loads`` table.
-
-    Strips without rows (aft of the forebody range) carry no load.
-    """
-    t = np.unique(loads["t_s"].to_numpy(float))
-    total = (loads["f_bottom_kn_m"] + loads["f_momentum_kn_m"]).to_numpy(float) * 1e3
-    it = np.searchsorted(t, loads["t_s"].to_numpy(float))
-    col = {int(s): i for i, s in enumerate(strips)}
-    try:
-        ix = np.array([col[int(s)] for s in loads["strip"]], int)
-    except KeyError as exc:
-        raise ValueError(f"slam loads: strip {exc.args[0]} is not a strip of the hull") from None
-    f = np.zeros((t.size, len(strips)))
-    np.add.at(f, (it, ix), total)
-    return t, f
-
-
-def run(
-    inputs: dict,
-    outputs: dict,
-    *,
-    whipping: dict,
-    added_mass_factor: float,
-    ship: dict,
-    period_s: float,
-) -> None:
-    """The whipping stage of one case: modal response to the slam loads, shear and moment by force summation.
-
-    ``inputs``: ``loads`` (slam_loads), ``frequencies``, ``shapes`` (modes), ``mass``,
-    ``sections``, ``impact`` (impact added mass, for the wet mass of the force summation).
-    ``outputs``: ``whipping``, ``modal`` and ``sections`` tables.
-    """
-    from twostep import beam
-
-    sections = io.read_table(inputs["sections"], "sections")
-    mass = io.read_table(inputs["mass"], "mass")
-    freq = io.read_table(inputs["frequencies"], "mode_frequencies")
-    shapes = io.read_table(inputs["shapes"], "mode_shapes")
-    loads = pd.read_csv(inputs["loads"])
-    n_elastic = int(whipping["n_elastic_modes"])
-    available = int((freq["mode"] >= 2).sum())
-    if n_elastic > available:
-        raise ValueError(
-            f"'whipping.n_elastic_modes' = {n_elastic}: expected at most the {available} elastic modes of the "
-            "modes stage (raise 'modes.n_elastic_modes')"
-        )
-    keep = freq[freq["mode"] < 2 + n_elastic].sort_values("mode")
-    if not whipping["rigid_modes"]:
-        keep = keep[keep["mode"] >= 2]
-    strips = sections["strip"].to_numpy(int)
-    x = sections["x_m"].to_numpy(float)
-    width = (sections["x_fore_m"] - sections["x_aft_m"]).to_numpy(float)
-    m_inf = beam.added_mass_at_draught(io.read_table(inputs["impact"], "impact_added_mass"), strips, sections["draught_m"])
-    wet_mass = mass.set_index("strip").loc[strips, "mass_kg_m"].to_numpy(float) + added_mass_factor * m_inf
-
-    # shapes at the strip centres and, with no weight in the quadrature, at the AP and the FP
-    length = float(ship["length_m"])
-    ends = np.array([0.0, length])
-    nodes = shapes[shapes["mode"] == keep["mode"].iloc[0]].sort_values("x_m")["x_m"].to_numpy(float)
-    deflection = np.array([shapes[shapes["mode"] == r].sort_values("x_m")["deflection_m"].to_numpy(float) for r in keep["mode"]])
-    phi_all, gen_mass = strip_consistent_modes(
-        interpolate_shapes(nodes, deflection, np.concatenate([x, ends])),
-        np.concatenate([wet_mass * width, np.zeros(2)]),
-        n_rigid=int((keep["mode"] < 2).sum()),
-    )
-    phi, phi_ends = phi_all[:, : x.size], phi_all[:, x.size :]
-    t, f = slam_load_matrix(loads, strips)
-    cuts_named = np.array([STATIONS[k] * length for k in STATIONS])
-    cuts_all = np.concatenate([sections["x_aft_m"].to_numpy(float)[:1], sections["x_fore_m"].to_numpy(float)])
-    res = whipping_response(
-        t, f, x_m=x, width_m=width, wet_mass_kg_m=wet_mass, shapes=phi,
-        omega_rad_s=2 * np.pi * keep["wet_hz"].to_numpy(float),
-        zeta=keep["damping_ratio"].to_numpy(float),
-        generalised_mass_kg=gen_mass,
-        x_cuts_m=np.concatenate([cuts_named, cuts_all]),
-        initial_state=whipping["initial_state"], period_s=period_s,
-    )
-    nn = len(cuts_named)
-    v, mo = res["shear_n"], res["moment_nm"]
-    peak = max(np.abs(mo).max(), 1e-300)
-    log.info(
-        "%d slam-load samples, %d modes (%s), initial state %s; peak whipping VBM %.4g kN m; "
-        "moment left at the ends %.3g %% of the peak",
-        t.size, len(keep), ", ".join(keep["name"]), whipping["initial_state"], peak / 1e3,
-        100 * max(abs(mo[:, nn]).max(), abs(mo[:, -1]).max()) / peak,
-    )
-    whip = pd.DataFrame({"t_s": t})
-    for i, k in enumerate(STATIONS):
-        whip[f"vbm_{k}_knm"] = mo[:, i] / 1e3
-    for i, k in enumerate(STATIONS):
-        whip[f"shear_{k}_kn"] = v[:, i] / 1e3
-    acc_ends = res["q_ddot"] @ phi_ends  # (nt, 2): AP, FP
-    whip["acceleration_ap_m_s2"] = acc_ends[:, 0]
-    whip["acceleration_fp_m_s2"] = acc_ends[:, 1]
-    modal = pd.DataFrame(
-        {
-            "t_s": np.tile(t, len(keep)),
-            "mode": np.repeat(keep["mode"].to_numpy(int), t.size),
-            "coordinate_m": res["q"].T.ravel(),
-            "velocity_m_s": res["q_dot"].T.ravel(),
-            "acceleration_m_s2": res["q_ddot"].T.ravel(),
-            "modal_force_n": res["modal_force"].T.ravel(),
-        }
-    )
-    sec = pd.DataFrame(
-        {
-            "t_s": np.repeat(t, cuts_all.size),
-            "x_m": np.tile(cuts_all, t.size),
-            "vbm_knm": mo[:, nn:].ravel() / 1e3,
-            "shear_kn": v[:, nn:].ravel() / 1e3,
-        }
-    )
-    io.write_tables({"whipping": (whip, outputs["whipping"]), "whipping_modes": (modal, outputs["modal"]), "whipping_sections": (sec, outputs["sections"])})

@@ -1,6 +1,6 @@
 """Figures after the study's: relative motion and midship VBM against wavelength and height,
-hogging and sagging distributions, and time histories of every case (Watanabe & Guedes Soares
-1999, Figs. 3-13)."""
+hogging and sagging distributions (Watanabe & Guedes Soares 1999, Figs. 3-6); the time histories
+of every case are in :mod:`twostep.plots.cases`."""
 
 from __future__ import annotations
 
@@ -9,9 +9,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
 
 from twostep import io  # noqa: E402
+from twostep.stages import PLOTS, Paths, main  # noqa: E402
 
 ELASTIC = ["A", "B", "C", "D", "E"]
 MARKERS = dict(zip(ELASTIC + ["F", "B*", "Linear"], "os^vDxP*"))
@@ -113,39 +113,20 @@ def figure_envelopes(envelopes, cases, length_m, path):
     plt.close(fig)
 
 
-def figure_time_history(linear: pd.DataFrame, total: pd.DataFrame, case_id: str, path):
-    """Figs. 7-13: relative motion at the FP and midship VBM against time, t = 0 at the bow-up
-    zero crossing of pitch."""
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    t = linear["t_s"]
-    a1.plot(t, linear["relative_motion_fp_m"], "k-", lw=1)
-    a1.set_ylabel("relative motion at FP [m]\n(hull up relative to water)")
-    a1.grid(alpha=0.3)
-    a2.plot(total["t_s"], total["vbm_ss5_linear_knm"] / 1e3, "k:", lw=1, label="wave-frequency")
-    a2.plot(total["t_s"], total["vbm_ss5_total_knm"] / 1e3, "r-", lw=0.8, label="total (two-step)")
-    a2.plot(total["t_s"], total["vbm_ss5_whipping_knm"] / 1e3, "b-", lw=0.6, alpha=0.6, label="whipping")
-    a2.set_ylabel("VBM at SS5 [MN m] (hogging +)")
-    a2.set_xlabel("time [s] (t = 0: pitch crosses zero bow-up)")
-    a2.grid(alpha=0.3)
-    a2.legend(fontsize=8)
-    fig.suptitle(f"{case_id}: time histories (cf. the study's Figs. 7-13)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-
-
-def run(inputs: dict, outputs: dict, *, cases: dict, length_m: float) -> None:
-    """Aggregate figures from the benchmark table, the summaries, envelopes and transfer functions."""
-    table = io.read_table(inputs["table3"], "table3")
-    summaries = {cid: io.read_table(p, "summary") for cid, p in zip(cases, inputs["summaries"])}
-    envelopes = {cid: io.read_table(p, "envelope") for cid, p in zip(cases, inputs["envelopes"])}
-    tf = io.read_table(inputs["transfer_functions"], "transfer_functions")
-    figure_relative_motion_vs_wavelength(tf, table, length_m, outputs["fig3"])
+def run(params: dict, paths: Paths, cases: dict) -> None:
+    """The study-like aggregate figures from the benchmark table, the summaries, envelopes and transfer functions."""
+    fig3, fig45, fig6 = (paths.root / f for f in PLOTS["plot_benchmark"].figures)
+    fig3.parent.mkdir(parents=True, exist_ok=True)
+    length_m = float(params["ship"]["length_m"])
+    table = io.read_frame(paths.input("table3"), "table3")
+    summaries = {cid: io.read_frame(paths.input("summary", cid), "summary") for cid in cases}
+    envelopes = {cid: io.read_frame(paths.input("envelope", cid), "envelope") for cid in cases}
+    tf = io.read_frame(paths.input("transfer_functions"), "transfer_functions")
+    figure_relative_motion_vs_wavelength(tf, table, length_m, fig3)
     ratios = sorted({c["wavelength_over_length"] for c in cases.values()}, key=lambda r: abs(r - 1.0))
-    figure_vs_height(summaries, cases, table, outputs["fig45"], ratio=ratios[0])
-    figure_envelopes(envelopes, cases, length_m, outputs["fig6"])
+    figure_vs_height(summaries, cases, table, fig45, ratio=ratios[0])
+    figure_envelopes(envelopes, cases, length_m, fig6)
 
 
-def run_case(inputs: dict, outputs: dict, *, case_id: str) -> None:
-    """Time-history figure of one case."""
-    figure_time_history(io.read_table(inputs["linear"], "linear"), io.read_table(inputs["total"], "total"), case_id, outputs["figure"])
+if __name__ == "__main__":
+    raise SystemExit(main("plot_benchmark"))

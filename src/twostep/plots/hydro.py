@@ -2,15 +2,12 @@
 
 Run by the ``plot_hydro`` rule, or as a module::
 
-    python -m twostep.plots.hydro results/hydro/sectional_coefficients.csv \
-        results/hydro/impact_added_mass.csv results/hull/sections.csv results/figures
+    python -m twostep.plots.hydro --config config.yaml [--root DIR]
 """
 
 from __future__ import annotations
 
-import argparse
 import logging
-from pathlib import Path
 
 import matplotlib
 
@@ -19,6 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from twostep import GRAVITY_M_S2, io  # noqa: E402
+from twostep.stages import PLOTS, Paths, main  # noqa: E402
 
 log = logging.getLogger(__name__)
 
@@ -86,37 +84,23 @@ def plot_impact(impact, sections, path, *, length_m: float) -> None:
     plt.close(fig)
 
 
-def run(inputs: dict, outputs: dict, *, ship: dict) -> None:
-    """Draw both figures: ``inputs`` has coefficients, impact, sections; ``outputs`` coefficients, impact."""
-    coeffs = io.read_table(inputs["coefficients"], "sectional_coefficients")
-    impact = io.read_table(inputs["impact"], "impact_added_mass")
-    sections = io.read_table(inputs["sections"], "sections")
-    for p in outputs.values():
-        Path(p).parent.mkdir(parents=True, exist_ok=True)
-    plot_coefficients(
-        coeffs, sections, outputs["coefficients"], length_m=float(ship["length_m"]),
-        rho_kg_m3=float(ship["water_density_kg_m3"]),
-    )
-    plot_impact(impact, sections, outputs["impact"], length_m=float(ship["length_m"]))
-    log.info("wrote %s", ", ".join(map(str, outputs.values())))
+def run(params: dict, paths: Paths, cases: dict) -> None:
+    """Draw both figures of ``PLOTS["plot_hydro"]`` from the hydro stage's tables and the sections.
 
-
-def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("coefficients")
-    parser.add_argument("impact")
-    parser.add_argument("sections")
-    parser.add_argument("outdir")
-    parser.add_argument("--length-m", type=float, default=175.0)
-    parser.add_argument("--density-kg-m3", type=float, default=1025.0)
-    args = parser.parse_args(argv)
-    out = Path(args.outdir)
-    run(
-        {"coefficients": args.coefficients, "impact": args.impact, "sections": args.sections},
-        {"coefficients": out / "hydro_coefficients.png", "impact": out / "impact_added_mass.png"},
-        ship={"length_m": args.length_m, "water_density_kg_m3": args.density_kg_m3},
-    )
+    ``params``: ``ship.length_m`` and ``ship.water_density_kg_m3``; ``cases`` is not used.
+    """
+    fig_coefficients, fig_impact = (paths.root / f for f in PLOTS["plot_hydro"].figures)
+    coeffs = io.read_frame(paths.input("sectional_coefficients"), "sectional_coefficients")
+    impact = io.read_frame(paths.input("impact_added_mass"), "impact_added_mass")
+    sections = io.read_frame(paths.input("sections"), "sections")
+    for p in (fig_coefficients, fig_impact):
+        p.parent.mkdir(parents=True, exist_ok=True)
+    ship = params["ship"]
+    length_m = float(ship["length_m"])
+    plot_coefficients(coeffs, sections, fig_coefficients, length_m=length_m, rho_kg_m3=float(ship["water_density_kg_m3"]))
+    plot_impact(impact, sections, fig_impact, length_m=length_m)
+    log.info("wrote %s, %s", fig_coefficients, fig_impact)
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main("plot_hydro"))

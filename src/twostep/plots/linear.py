@@ -1,28 +1,29 @@
 """Plots of the linear stage: transfer functions against the wavelength, with the study's linear points.
 
-Run as a module (the ``plot_linear`` rule does)::
+The ``plot_linear`` job (:data:`twostep.stages.PLOTS`); run it without Snakemake as::
 
-    python -m twostep.plots.linear results/linear/transfer_functions.csv results/figures/transfer_functions.png \
-        --length-m 175 --breadth-m 25.4 --density-kg-m3 1025 --froude-number 0.25
+    python -m twostep.plots.linear --config config.yaml [--root DIR]
 """
 
 from __future__ import annotations
 
-import argparse
 import logging
 from importlib import resources
 from pathlib import Path
+from typing import Mapping
 
-import numpy as np
-import pandas as pd
+import matplotlib
 
-from twostep import GRAVITY_M_S2
-from twostep import io
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from twostep import GRAVITY_M_S2, io  # noqa: E402
+from twostep.quantities import KN_PER_TF  # noqa: E402
+from twostep.stages import PLOTS, Paths, main  # noqa: E402
 
 log = logging.getLogger(__name__)
-
-#: One tonne-force metre in kN m (standard gravity).
-TF_M_IN_KNM = 9.80665
 
 
 def study_linear_points(length_m: float, vbm_unit: str = "tf m") -> pd.DataFrame:
@@ -53,7 +54,7 @@ def study_linear_points(length_m: float, vbm_unit: str = "tf m") -> pd.DataFrame
     is_rw = lin["item"] == "RwFP"
     value[is_rw] = half[is_rw] / amp[is_rw]
     is_m = lin["item"] == "VBM5"
-    factor = TF_M_IN_KNM * 1e3 if vbm_unit == "tf m" else 1e3
+    factor = KN_PER_TF * 1e3 if vbm_unit == "tf m" else 1e3
     value[is_m] = half[is_m] * factor / amp[is_m]
     out = pd.DataFrame(
         {
@@ -66,8 +67,44 @@ def study_linear_points(length_m: float, vbm_unit: str = "tf m") -> pd.DataFrame
     return out.dropna().reset_index(drop=True)
 
 
+def _curve(tf: pd.DataFrame, quantity: str, x=None):
+    """lambda/L, amplitude and rows of ``quantity`` (at the tabulated position nearest ``x``), by wavelength."""
+    sel = tf[tf["quantity"] == quantity]
+    if x is not None:
+        xs = np.unique(sel["x_m"])
+        x_near = xs[np.argmin(np.abs(xs - x))]
+        sel = sel[np.isclose(sel["x_m"], x_near)]
+    sel = sel.sort_values("wavelength_over_length")
+    return sel["wavelength_over_length"].to_numpy(), sel["amplitude"].to_numpy(), sel
+
+
+def _panel(ax, tf: pd.DataFrame, pts: pd.DataFrame, panel: tuple, scale_m: float, vbm_unit: str) -> None:
+    """One panel: our transfer function and, if the panel has a Table 3 item, the study's points."""
+    qty, x, label, item, factor = panel
+    wl, amp, sel = _curve(tf, qty, x)
+    if qty == "pitch":
+        y = amp / (2 * np.pi / sel["wavelength_m"].to_numpy())
+    else:
+        y = amp * factor
+    ax.plot(wl, y, "-", color="C0", label="twostep, linear strip theory")
+    if item is not None:
+        p = pts[pts["item"] == item]
+        yv = p["value"].to_numpy() / scale_m if item == "VBM5" else p["value"].to_numpy()
+        for hl, marker in (("1/30", "o"), ("1/20", "s")):
+            m = (p["waveheight_over_wavelength"] == hl).to_numpy()
+            lab = f"study 'Linear', H/$\\lambda$ = {hl}"
+            if item == "VBM5":
+                lab += f" (read as {vbm_unit})"
+            ax.plot(p["wavelength_over_length"].to_numpy()[m], yv[m], marker, mfc="none", color="C3", label=lab)
+    ax.set_ylabel(label)
+    ax.grid(True, alpha=0.3)
+    ax.set_xlim(wl.min(), wl.max())
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7)
+
+
 def plot_transfer_functions(
-    transfer_functions_csv,
+    tf: pd.DataFrame,
     output_png,
     *,
     length_m: float,
@@ -80,8 +117,8 @@ def plot_transfer_functions(
 
     Parameters
     ----------
-    transfer_functions_csv : path
-        ``results/linear/transfer_functions.csv``.
+    tf : DataFrame
+        The ``transfer_functions`` table.
     output_png : path
         Figure to write.
     length_m, breadth_m : float
@@ -94,24 +131,8 @@ def plot_transfer_functions(
         Unit in which the study's printed VBM values are read (tf m: see the benchmark output of
         ``benchmarks/bench_linear.py`` for why).
     """
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    tf = io.read_table(transfer_functions_csv, "transfer_functions")
     L = float(length_m)
     scale_m = water_density_kg_m3 * GRAVITY_M_S2 * breadth_m * L**2
-
-    def curve(quantity, x=None):
-        sel = tf[tf["quantity"] == quantity]
-        if x is not None:
-            xs = np.unique(sel["x_m"])
-            x_near = xs[np.argmin(np.abs(xs - x))]
-            sel = sel[np.isclose(sel["x_m"], x_near)]
-        sel = sel.sort_values("wavelength_over_length")
-        return sel["wavelength_over_length"].to_numpy(), sel["amplitude"].to_numpy(), sel
-
     pts = study_linear_points(L, vbm_unit)
     fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True)
     panels = [
@@ -120,27 +141,8 @@ def plot_transfer_functions(
         ("relative_motion", L, "relative motion at FP / A [-]", "RwFP", 1.0),
         ("bending_moment", 0.5 * L, r"VBM at SS5 / ($\rho g B L^2 A$) [-]", "VBM5", 1.0 / scale_m),
     ]
-    for ax, (qty, x, label, item, factor) in zip(axes.ravel(), panels):
-        wl, amp, sel = curve(qty, x)
-        if qty == "pitch":
-            y = amp / (2 * np.pi / sel["wavelength_m"].to_numpy())
-        else:
-            y = amp * factor
-        ax.plot(wl, y, "-", color="C0", label="twostep, linear strip theory")
-        if item is not None:
-            p = pts[pts["item"] == item]
-            yv = p["value"].to_numpy() / scale_m if item == "VBM5" else p["value"].to_numpy()
-            for hl, marker in (("1/30", "o"), ("1/20", "s")):
-                m = (p["waveheight_over_wavelength"] == hl).to_numpy()
-                lab = f"study 'Linear', H/$\\lambda$ = {hl}"
-                if item == "VBM5":
-                    lab += f" (read as {vbm_unit})"
-                ax.plot(p["wavelength_over_length"].to_numpy()[m], yv[m], marker, mfc="none", color="C3", label=lab)
-        ax.set_ylabel(label)
-        ax.grid(True, alpha=0.3)
-        ax.set_xlim(wl.min(), wl.max())
-        ax.set_ylim(bottom=0)
-        ax.legend(fontsize=7)
+    for ax, panel in zip(axes.ravel(), panels):
+        _panel(ax, tf, pts, panel, scale_m, vbm_unit)
     for ax in axes[1]:
         ax.set_xlabel(r"$\lambda / L$ [-]")
     title = "S175-type hull in regular head waves: linear transfer functions"
@@ -154,25 +156,27 @@ def plot_transfer_functions(
     log.info("wrote %s", output_png)
 
 
-def main(argv=None) -> None:
-    """Command-line entry used by the ``plot_linear`` rule."""
-    from twostep.log import setup_logging
+def run(params: Mapping, paths: Paths, cases: Mapping) -> None:
+    """Draw the figure of ``PLOTS["plot_linear"]`` from the transfer functions.
 
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("transfer_functions")
-    p.add_argument("output")
-    p.add_argument("--length-m", type=float, required=True)
-    p.add_argument("--breadth-m", type=float, required=True)
-    p.add_argument("--density-kg-m3", type=float, required=True)
-    p.add_argument("--froude-number", type=float, default=None)
-    p.add_argument("--vbm-unit", choices=["tf m", "kN m"], default="tf m")
-    a = p.parse_args(argv)
-    setup_logging()
+    Parameters
+    ----------
+    params : mapping
+        ``ship.length_m``, ``ship.breadth_m`` [m], ``ship.water_density_kg_m3`` [kg/m^3] and
+        ``speed.froude_number``.
+    paths : Paths
+        Input ``transfer_functions``; the figure goes to ``paths.root / PLOTS["plot_linear"].figures[0]``.
+    cases : mapping
+        Unused.
+    """
+    ship = params["ship"]
+    tf = io.read_table(paths.input("transfer_functions"), "transfer_functions").to_pandas()
+    (figure,) = PLOTS["plot_linear"].figures
     plot_transfer_functions(
-        a.transfer_functions, a.output, length_m=a.length_m, breadth_m=a.breadth_m,
-        water_density_kg_m3=a.density_kg_m3, froude_number=a.froude_number, vbm_unit=a.vbm_unit,
+        tf, Path(paths.root) / figure, length_m=ship["length_m"], breadth_m=ship["breadth_m"],
+        water_density_kg_m3=ship["water_density_kg_m3"], froude_number=params["speed"]["froude_number"],
     )
 
 
 if __name__ == "__main__":
-    main()
+    raise SystemExit(main("plot_linear"))

@@ -1,4 +1,9 @@
-"""Plot of the modes stage: the first elastic wet mode shapes and their bending moments."""
+"""Plot of the modes stage: the first elastic wet mode shapes and their bending moments.
+
+Run by the ``plot_modes`` job, or without Snakemake::
+
+    python -m twostep.plots.modes --config config.yaml [--root DIR]
+"""
 
 from __future__ import annotations
 
@@ -9,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from twostep import io  # noqa: E402
+from twostep.stages import PLOTS, Paths, main  # noqa: E402
 
 
 def plot_mode_shapes(frequencies, shapes, path, *, n_modes: int = 3) -> None:
@@ -45,8 +51,17 @@ def plot_mode_shapes(frequencies, shapes, path, *, n_modes: int = 3) -> None:
     plt.close(fig)
 
 
-def run(inputs: dict, outputs: dict) -> None:
-    """Read the modes tables (``frequencies``, ``shapes``) and write ``outputs['figure']``."""
-    freq = io.read_table(inputs["frequencies"], "mode_frequencies")
-    shapes = io.read_table(inputs["shapes"], "mode_shapes")
-    plot_mode_shapes(freq, shapes, outputs["figure"])
+def run(params: dict, paths: Paths, cases: dict) -> None:
+    """Draw the figure of ``PLOTS["plot_modes"]`` from the ``mode_frequencies`` and ``mode_shapes`` tables.
+
+    ``params`` and ``cases`` are not used (one figure for the run).
+    """
+    (figure,) = (paths.root / f for f in PLOTS["plot_modes"].figures)
+    figure.parent.mkdir(parents=True, exist_ok=True)
+    freq = io.read_frame(paths.input("mode_frequencies"), "mode_frequencies")
+    shapes = io.read_frame(paths.input("mode_shapes"), "mode_shapes")
+    plot_mode_shapes(freq, shapes, figure)
+
+
+if __name__ == "__main__":
+    raise SystemExit(main("plot_modes"))

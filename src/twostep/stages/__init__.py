@@ -64,7 +64,7 @@ class Stage:
         return f"twostep.stages.{self.name}"
 
 
-_COMMON = ("twostep", "twostep.io", "twostep.tables", "twostep.config", "twostep.log", "twostep.stages")
+_COMMON = ("twostep", "twostep.io", "twostep.tables", "twostep.config", "twostep.log", "twostep.stages", "twostep.strips")
 
 STAGES: dict[str, Stage] = {
     s.name: s
@@ -100,14 +100,14 @@ STAGES: dict[str, Stage] = {
                 "speed.froude_number",
                 "waves.wavelength_over_length",
             ),
-            code=("twostep.strip", "twostep.strips", "twostep.waves"),
+            code=("twostep.strip", "twostep.waves", "twostep.quantities"),
         ),
         Stage(
             "modes",
             inputs=("sections", "mass", "stiffness", "impact_added_mass"),
             outputs=("mode_frequencies", "mode_shapes", "wet_mass"),
             keys=("modes", "ship.depth_m"),
-            code=("twostep.beam", "twostep.strips"),
+            code=("twostep.beam", "twostep.timoshenko"),
         ),
         Stage(
             "linear",
@@ -131,7 +131,7 @@ STAGES: dict[str, Stage] = {
             outputs=("whipping", "whipping_sections", "whipping_modes"),
             keys=("whipping", "ship.length_m", "output.strip_histories"),
             per_case=True,
-            code=("twostep.whipping", "twostep.strips", "twostep.quantities"),
+            code=("twostep.whipping", "twostep.strip", "twostep.waves", "twostep.superpose", "twostep.quantities"),
         ),
         Stage(
             "superpose",
@@ -139,7 +139,7 @@ STAGES: dict[str, Stage] = {
             outputs=("total", "summary", "envelope"),
             keys=(),
             per_case=True,
-            code=("twostep.superpose", "twostep.quantities"),
+            code=("twostep.superpose", "twostep.response", "twostep.quantities"),
         ),
         Stage(
             "benchmark",
@@ -147,6 +147,79 @@ STAGES: dict[str, Stage] = {
             outputs=("table3", "vbm_unit"),
             keys=("waves",),
             code=("twostep.benchmark", "twostep.quantities"),
+        ),
+    ]
+}
+
+
+@dataclass(frozen=True)
+class Plot:
+    """One figure job: a module of :mod:`twostep.plots` drawing ``figures`` from ``inputs``.
+
+    ``figures`` are paths below the working directory (``{case}`` for one figure per case); the
+    module's ``run(params, paths, cases)`` draws them all for the cases given (one matplotlib
+    start-up per job). ``per_case`` plots run in the batches of the per-case stages.
+    """
+
+    name: str
+    module: str
+    inputs: tuple[str, ...]
+    figures: tuple[str, ...]
+    keys: tuple[str, ...] = ()
+    per_case: bool = False
+    code: tuple[str, ...] = ()
+    files: tuple[str, ...] = ()
+
+
+PLOTS: dict[str, Plot] = {
+    p.name: p
+    for p in [
+        Plot(
+            "plot_hydro",
+            "twostep.plots.hydro",
+            inputs=("sectional_coefficients", "impact_added_mass", "sections"),
+            figures=("results/figures/hydro_coefficients.png", "results/figures/impact_added_mass.png"),
+            keys=("ship.length_m", "ship.water_density_kg_m3"),
+        ),
+        Plot(
+            "plot_linear",
+            "twostep.plots.linear",
+            inputs=("transfer_functions",),
+            figures=("results/figures/transfer_functions.png",),
+            keys=("ship.length_m", "ship.breadth_m", "ship.water_density_kg_m3", "speed.froude_number"),
+            code=("twostep.quantities",),
+        ),
+        Plot(
+            "plot_modes",
+            "twostep.plots.modes",
+            inputs=("mode_frequencies", "mode_shapes"),
+            figures=("results/figures/mode_shapes.png",),
+        ),
+        Plot(
+            "plot_slamming",
+            "twostep.plots.slamming",
+            inputs=("case", "response", "sections", "impact_added_mass", "slam_events", "slam_loads"),
+            figures=("results/figures/slamming_{case}.png",),
+            per_case=True,
+            code=("twostep.response",),
+        ),
+        Plot(
+            "plot_cases",
+            "twostep.plots.cases",
+            inputs=("linear", "total"),
+            figures=("results/figures/time_history_{case}.png",),
+            per_case=True,
+        ),
+        Plot(
+            "plot_benchmark",
+            "twostep.plots.benchmark",
+            inputs=("table3", "summary", "envelope", "transfer_functions"),
+            figures=(
+                "results/figures/relative_motion_vs_wavelength.png",
+                "results/figures/relative_motion_and_vbm_vs_height.png",
+                "results/figures/vbm_envelopes.png",
+            ),
+            keys=("ship.length_m",),
         ),
     ]
 }
@@ -160,13 +233,17 @@ def _get(config: Mapping, key: str):
     return node
 
 
+def _job(name: str) -> Stage | Plot:
+    return STAGES[name] if name in STAGES else PLOTS[name]
+
+
 def stage_params(config: Mapping, name: str) -> dict:
-    """The config keys stage ``name`` reads, as a nested dict ``{section: {key: value}}``.
+    """The config keys stage (or plot) ``name`` reads, as a nested dict ``{section: {key: value}}``.
 
     Only these reach the stage, so a stage can neither read nor rerun for any other key.
     """
     out: dict = {}
-    for key in STAGES[name].keys:
+    for key in _job(name).keys:
         section, _, leaf = key.partition(".")
         if leaf:
             out.setdefault(section, {})[leaf] = _get(config, key)
@@ -185,7 +262,7 @@ def input_files(config: Mapping, name: str) -> list[str]:
     from twostep.config import offsets_file
 
     out = []
-    for key in STAGES[name].files:
+    for key in _job(name).files:
         path = offsets_file(config) if key == "ship.offsets_csv" else _get(config, key)
         if path is not None:
             out.append(str(path))
@@ -194,7 +271,8 @@ def input_files(config: Mapping, name: str) -> list[str]:
 
 def code_files(name: str) -> list[str]:
     """Source files of stage ``name``: its module, the physics it runs on and the shared modules."""
-    modules = (STAGES[name].module, *STAGES[name].code, *_COMMON)
+    job = _job(name)
+    modules = (job.module, *job.code, *_COMMON)
     return sorted({importlib.util.find_spec(m).origin for m in modules})
 
 
@@ -235,7 +313,7 @@ def _relative(key: str, case: str | None) -> str:
 def stage_tables(name: str, config: Mapping, cases, which: str) -> list[str]:
     """Relative paths of the ``inputs`` or ``outputs`` of stage ``name`` for the case ids ``cases``."""
     out = []
-    for key in getattr(STAGES[name], which):
+    for key in getattr(_job(name), which):
         if not table_enabled(key, config):
             continue
         if "{case}" in TABLES[key].path:
@@ -243,6 +321,14 @@ def stage_tables(name: str, config: Mapping, cases, which: str) -> list[str]:
         else:
             out.append(_relative(key, None))
     return out
+
+
+def case_scalars(paths: Paths, case_id: str) -> dict[str, float]:
+    """The ``case.csv`` of a case (written by the linear stage) as quantity -> value."""
+    from twostep import io
+
+    tab = io.read_table(paths.input("case", case_id), "case")
+    return {str(q): float(v) for q, v in zip(tab["quantity"], tab["value"])}
 
 
 # --------------------------------------------------------------------------- running
@@ -261,9 +347,11 @@ def run_stage(
     """
     from twostep.log import setup_logging
 
-    module = importlib.import_module(STAGES[name].module)
+    module = importlib.import_module(_job(name).module)
     logs = Path(log_dir) if log_dir is not None else None
-    if STAGES[name].per_case:
+    if logs is not None:
+        logs.mkdir(parents=True, exist_ok=True)
+    if name in STAGES and STAGES[name].per_case:
         for case_id, case in (cases or {}).items():
             setup_logging(logs / f"{case_id}.log" if logs else None)
             logging.getLogger(STAGES[name].module).info("stage %s, case %s", name, case_id)
@@ -273,11 +361,19 @@ def run_stage(
         module.run(params, paths, dict(cases or {}))
 
 
+def figure_paths(name: str, cases) -> list[str]:
+    """The figures plot ``name`` draws for the case ids ``cases``."""
+    out = []
+    for f in PLOTS[name].figures:
+        out.extend(f.format(case=c) for c in cases) if "{case}" in f else out.append(f)
+    return out
+
+
 def main(name: str, argv: list[str] | None = None) -> int:
-    """Command line of stage ``name`` (``python -m twostep.stages.<name>``)."""
+    """Command line of stage or plot ``name`` (``python -m twostep.stages.<name>``, ``python -m twostep.plots.<name>``)."""
     import argparse
 
-    ap = argparse.ArgumentParser(prog=f"python -m twostep.stages.{name}", description=f"Run the {name} stage of twostep.")
+    ap = argparse.ArgumentParser(prog=f"python -m {_job(name).module}", description=f"Run {name} of twostep.")
     src = ap.add_mutually_exclusive_group(required=True)
     src.add_argument("--config", help="config.yaml of the run (validated, defaults filled in)")
     src.add_argument("--params", help="the stage's parameters as JSON (what the Snakemake rule passes)")

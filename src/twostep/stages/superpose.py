@@ -1,0 +1,86 @@
+"""Stage ``superpose`` (per case): wave-frequency plus whipping, the Table 3 items and the envelope.
+
+Reads the linear step's histories and double amplitudes (``linear.csv``, ``summary_linear.csv``),
+the case's time axis and the linear bending moment at every cut as complex amplitudes
+(``case.csv``, ``response.csv``), and the whipping histories (``whipping.csv``,
+``whipping_sections.csv.gz``); writes ``total.csv``, ``summary.csv`` and ``envelope.csv``. It needs
+neither the strip theory nor the transfer functions. The arithmetic is in :mod:`twostep.superpose`.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from twostep import io, superpose
+from twostep.quantities import STATION_KEYS
+from twostep.response import harmonic_history, time_axis
+from twostep.stages import Paths, case_scalars, main
+
+log = logging.getLogger(__name__)
+
+
+def cut_moments(response: io.Columns, cuts_m: np.ndarray) -> np.ndarray:
+    """Complex linear bending moment per unit wave amplitude at the cuts ``cuts_m`` [N m/m]."""
+    rows = response["quantity"] == "bending_moment"
+    x = response["x_m"][rows]
+    z = response["real"][rows] + 1j * response["imag"][rows]
+    tol = 1e-6 * max(1.0, float(np.max(np.abs(cuts_m))))
+    hit = np.abs(x[None, :] - cuts_m[:, None]) <= tol
+    if not hit.any(axis=1).all():
+        missing = cuts_m[~hit.any(axis=1)]
+        raise ValueError(f"response.csv: no bending_moment at the cut(s) x_m = {list(missing)}")
+    return z[np.argmax(hit, axis=1)]
+
+
+def run_case(params: dict, paths: Paths, case_id: str, case: dict) -> None:
+    """Superposition of one case."""
+    sc = case_scalars(paths, case_id)
+    linear = io.read_table(paths.input("linear", case_id), "linear")
+    whip = io.read_table(paths.input("whipping", case_id), "whipping")
+    n = int(sc["n_samples"])
+    if linear.n_rows != n or whip.n_rows != n:
+        raise ValueError(f"case {case_id}: linear.csv has {linear.n_rows} and whipping.csv {whip.n_rows} samples; case.csv {n}")
+    t = time_axis(n, sc["time_step_s"])
+    mask = superpose.last_period(t, sc["encounter_period_s"])
+
+    total = {"t_s": t}
+    for key in STATION_KEYS.values():
+        total[f"vbm_{key}_linear_knm"] = linear[f"vbm_{key}_knm"]
+        total[f"vbm_{key}_whipping_knm"] = whip[f"vbm_{key}_knm"]
+        total[f"vbm_{key}_total_knm"] = linear[f"vbm_{key}_knm"] + whip[f"vbm_{key}_knm"]
+    summary_linear = io.read_table(paths.input("summary_linear", case_id), "summary_linear")
+    linear_items = dict(zip(summary_linear["item"], summary_linear["linear"].astype(float)))
+    acc = {"VaFP": whip["acceleration_fp_m_s2"], "VaAP": whip["acceleration_ap_m_s2"]}
+    rows = superpose.summary_rows(linear_items, linear, total, acc, mask)
+    summary = {c: [r[i] for r in rows] for i, c in enumerate(io.columns("summary"))}
+
+    # envelope along the hull: the linear moment at every cut from its complex amplitude, plus whipping
+    sections = io.read_table(paths.input("whipping_sections", case_id), "whipping_sections")
+    cuts = np.unique(sections["x_m"])
+    ts_index = np.rint(sections["t_s"] / sc["time_step_s"]).astype(int)
+    steady = np.flatnonzero(mask)
+    if not np.isin(steady, ts_index).all():
+        raise ValueError(f"{paths.input('whipping_sections', case_id)}: does not cover the last encounter period")
+    wm = np.zeros((cuts.size, n))
+    wm[np.searchsorted(cuts, sections["x_m"]), ts_index] = sections["vbm_knm"]
+    amp = cut_moments(io.read_table(paths.input("response", case_id), "response"), cuts)
+    lin_cut = harmonic_history(amp, sc["wave_amplitude_m"], sc["encounter_omega_rad_s"], sc["phase_origin_rad"], t[mask]) / 1e3
+    env = {"x_m": cuts, **superpose.envelope(lin_cut, wm[:, mask])}
+    s = dict(zip(summary["item"], zip(summary["linear"], summary["two_step"])))
+    log.info(
+        "VBM5 double amplitude: linear %.4g kN m, two-step %.4g kN m (hogging %.4g, sagging %.4g)",
+        s["VBM5"][0], s["VBM5"][1], s["VBM5_hogging"][1], s["VBM5_sagging"][1],
+    )
+    io.write_tables(
+        {
+            "total": (total, paths.output("total", case_id)),
+            "summary": (summary, paths.output("summary", case_id)),
+            "envelope": (env, paths.output("envelope", case_id)),
+        }
+    )
+
+
+if __name__ == "__main__":
+    raise SystemExit(main("superpose"))
