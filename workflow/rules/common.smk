@@ -1,4 +1,4 @@
-# Helpers shared by the rule files: no rules here. Every path, parameter and code input comes from
+# Helpers shared by the .smk files (no rules are defined here). Every path, parameter and code input comes from
 # the stage registry twostep.stages (STAGES, PLOTS), which imports nothing heavy.
 import json
 import shlex

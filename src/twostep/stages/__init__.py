@@ -201,14 +201,15 @@ PLOTS: dict[str, Plot] = {
             inputs=("case", "response", "sections", "impact_added_mass", "slam_events", "slam_loads"),
             figures=("results/figures/slamming_{case}.png",),
             per_case=True,
-            code=("twostep.response",),
+            code=("twostep.response", "twostep.plots"),
         ),
         Plot(
             "plot_cases",
             "twostep.plots.cases",
-            inputs=("linear", "total"),
+            inputs=("case", "linear", "total"),
             figures=("results/figures/time_history_{case}.png",),
             per_case=True,
+            code=("twostep.plots",),
         ),
         Plot(
             "plot_benchmark",
