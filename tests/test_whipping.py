@@ -141,3 +141,22 @@ def test_damping_ratio_of_the_study_log_decrement():
     loses exactly the log decrement per cycle (checked in the decay test above)."""
     assert whipping.damping_ratio(0.051) == pytest.approx(0.0081166, rel=1e-4)
     assert whipping.damping_ratio(0.0) == 0.0
+
+
+def test_block_recursion_is_the_step_by_step_recursion():
+    """linear_recursion (blocks of steps, one matrix product each) against the plain loop
+    y_{k+1} = Phi y_k + u_k, for damped elastic and rigid modes, record lengths that are and are
+    not multiples of the block, and a non-zero initial state."""
+    rng = np.random.default_rng(3)
+    w, z = np.array([0.0, 0.0, 6.0, 40.0]), np.array([0.0, 0.0, 0.008, 0.05])
+    mats = [whipping.first_order_hold(*whipping._state_space(w[r], z[r], 1e7), 0.01) for r in range(4)]
+    phi = np.array([p for p, _, _ in mats])
+    for n in (1, 31, 32, 1000):
+        u = rng.normal(size=(n, 4, 2))
+        y0 = rng.normal(size=(4, 2))
+        ref = np.empty((n + 1, 4, 2))
+        ref[0] = y0
+        for k in range(n):
+            ref[k + 1] = np.einsum("mij,mj->mi", phi, ref[k]) + u[k]
+        got = whipping.linear_recursion(phi, u, y0, block=32)
+        assert np.abs(got - ref).max() <= 1e-12 * np.abs(ref).max()

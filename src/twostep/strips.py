@@ -97,11 +97,12 @@ class Strips:
 
     def index(self, strips) -> np.ndarray:
         """Positions in this model of the strip numbers ``strips``; ValueError for an unknown strip."""
-        where = {int(s): i for i, s in enumerate(self.strip)}
-        try:
-            return np.array([where[int(s)] for s in np.atleast_1d(strips)], dtype=int)
-        except KeyError as exc:
-            raise ValueError(f"strip {exc.args[0]} is not a strip of the hull (strips {self.strip[0]}..{self.strip[-1]})") from None
+        wanted = np.atleast_1d(np.asarray(strips)).astype(int)
+        pos = np.clip(np.searchsorted(self.strip, wanted), 0, len(self.strip) - 1)
+        bad = self.strip[pos] != wanted
+        if bad.any():
+            raise ValueError(f"strip {wanted[bad][0]} is not a strip of the hull (strips {self.strip[0]}..{self.strip[-1]})")
+        return pos
 
     def select(self, mask) -> "Strips":
         """The strips where ``mask`` is true (or at the given positions)."""

@@ -205,11 +205,65 @@ def modal_responses(
         phi = np.array([p for p, _, _ in mats])  # (n_modes, 2, 2)
         g0 = np.array([g for _, g, _ in mats])  # (n_modes, 2)
         g1 = np.array([g for _, _, g in mats])
-        for k in range(t.size - 1):
-            y[k + 1] = np.einsum("mij,mj->mi", phi, y[k]) + g0 * f[k][:, None] + g1 * f[k + 1][:, None]
+        u = g0[None] * f[:-1, :, None] + g1[None] * f[1:, :, None]  # (nt - 1, n_modes, 2)
+        y = linear_recursion(phi, u, y[0])
     q, qd = y[..., 0], y[..., 1]
     qdd = f / m - 2.0 * z * w * qd - w**2 * q
     return q, qd, qdd
+
+
+def linear_recursion(phi: np.ndarray, u: np.ndarray, y0: np.ndarray, *, block: int = 32) -> np.ndarray:
+    """States y_0 .. y_n of the recursions y_{k+1} = Phi y_k + u_k of uncoupled modes, by blocks.
+
+    Parameters
+    ----------
+    phi : ndarray, shape (n_modes, 2, 2)
+        Transition matrix of every mode over one step.
+    u : ndarray, shape (n, n_modes, 2)
+        Inputs of the steps.
+    y0 : ndarray, shape (n_modes, 2)
+        Initial states.
+    block : int
+        Steps per block.
+
+    Returns
+    -------
+    ndarray, shape (n + 1, n_modes, 2)
+
+    Notes
+    -----
+    Within a block that starts at step s, :math:`y_{s+m} = \\Phi^m y_s + \\sum_{j<m}
+    \\Phi^{m-1-j} u_{s+j}`: the sums of every block at once are a product with the
+    lower-triangular Toeplitz array of the powers :math:`\\Phi^0 .. \\Phi^{B-1}`, and only the
+    block starts are carried one after the other. The result is the step-by-step recursion's to
+    rounding (a Python loop over 10^4 steps would cost a whipping job more than all its
+    arithmetic); the powers stay bounded because every mode is damped or rigid.
+    """
+    n, n_modes = u.shape[0], u.shape[1]
+    b = max(1, min(int(block), n))
+    n_blocks = -(-n // b)
+    pad = np.zeros((n_blocks * b, n_modes, 2))
+    pad[:n] = u
+    powers = np.empty((b + 1, n_modes, 2, 2))
+    powers[0] = np.eye(2)
+    for m in range(b):
+        powers[m + 1] = phi @ powers[m]
+    # per mode, the (2b, 2b) matrix T[(m, i), (j, k)] = (Phi^(m - j))[i, k] for j <= m: the state at
+    # step m + 1 of a block due to the input at step j
+    lag = np.arange(b)[:, None] - np.arange(b)[None, :]
+    toeplitz = np.where((lag >= 0)[:, :, None, None, None], powers[np.clip(lag, 0, b - 1)], 0.0)  # (m, j, r, i, k)
+    toeplitz = toeplitz.transpose(2, 0, 3, 1, 4).reshape(n_modes, 2 * b, 2 * b)
+    inputs = pad.reshape(n_blocks, b, n_modes, 2).transpose(2, 0, 1, 3).reshape(n_modes, n_blocks, 2 * b)
+    forced = (inputs @ toeplitz.transpose(0, 2, 1)).reshape(n_modes, n_blocks, b, 2)
+    starts = np.empty((n_blocks + 1, n_modes, 2))
+    starts[0] = y0
+    for k in range(n_blocks):
+        starts[k + 1] = np.einsum("rab,rb->ra", powers[b], starts[k]) + forced[:, k, -1]
+    free = np.einsum("mrab,nrb->rnma", powers[1:], starts[:-1])  # Phi^(m + 1) y_s
+    y = np.empty((n + 1, n_modes, 2))
+    y[0] = y0
+    y[1:] = (free + forced).transpose(1, 2, 0, 3).reshape(n_blocks * b, n_modes, 2)[:n]
+    return y
 
 
 def modal_response(

@@ -65,22 +65,30 @@ def mode_shapes_at(shapes: io.Columns, modes: np.ndarray, x_m: np.ndarray) -> np
     return np.array(out)
 
 
-def run_case(params: dict, paths: Paths, case_id: str, case: dict) -> None:
-    """Whipping of one case: modal response to the slam loads, shear and moment by force summation."""
-    sc = case_scalars(paths, case_id)
-    n, dt, period = int(sc["n_samples"]), sc["time_step_s"], sc["encounter_period_s"]
+def wet_mass_of(wet: io.Columns, strips: Strips, where) -> np.ndarray:
+    """Wet mass per unit length of every strip [kg/m] from the modes stage's ``wet_mass`` table."""
+    out = np.full(len(strips), np.nan)
+    out[strips.index(wet["strip"])] = wet["wet_mass_kg_m"]
+    if np.isnan(out).any():
+        raise ValueError(f"{where}: no wet mass for strip(s) {list(strips.strip[np.isnan(out)])}")
+    return out
+
+
+def response(params: dict, paths: Paths, case_id: str, sc: dict) -> dict:
+    """The whipping response of one case: the modal model of the modes stage under its slam loads.
+
+    Returns the dict of :func:`twostep.whipping.whipping_response` with ``t``, ``modes``,
+    ``mode_names``, ``zeta``, ``phi_ends`` (the shapes at the AP and FP), ``cuts_named`` and
+    ``cuts_all`` (the strip boundaries) added.
+    """
+    n, dt = int(sc["n_samples"]), sc["time_step_s"]
     strips = Strips.from_columns(io.read_table(paths.input("sections"), "sections"))
     freq = io.read_table(paths.input("mode_frequencies"), "mode_frequencies")
     shapes = io.read_table(paths.input("mode_shapes"), "mode_shapes")
-    wet = io.read_table(paths.input("wet_mass"), "wet_mass")
-    wet_mass = np.full(len(strips), np.nan)
-    wet_mass[strips.index(wet["strip"])] = wet["wet_mass_kg_m"]
-    if np.isnan(wet_mass).any():
-        raise ValueError(f"{paths.input('wet_mass')}: no wet mass for strip(s) {list(strips.strip[np.isnan(wet_mass)])}")
+    wet_mass = wet_mass_of(io.read_table(paths.input("wet_mass"), "wet_mass"), strips, paths.input("wet_mass"))
     keep = kept_modes(freq, params)
     modes = freq["mode"][keep].astype(int)
     zeta = whipping.damping_ratio(params["whipping"]["log_decrement"])
-
     # shapes at the strip centres and, with no weight in the quadrature, at the AP and the FP
     length = float(params["ship"]["length_m"])
     x, width = strips.x_m, strips.width_m
@@ -89,65 +97,70 @@ def run_case(params: dict, paths: Paths, case_id: str, case: dict) -> None:
         np.concatenate([wet_mass * width, np.zeros(2)]),
         n_rigid=int((modes < 2).sum()),
     )
-    phi, phi_ends = phi_all[:, : x.size], phi_all[:, x.size :]
     t = np.arange(n) * dt
     f = load_matrix(io.read_table(paths.input("slam_loads", case_id), "slam_loads"), strips, n, dt)
-    named = station_x_m(length)
-    cuts_named = np.array(list(named.values()))
-    cuts_all = strips.edges_m
+    cuts_named = np.array(list(station_x_m(length).values()))
     res = whipping.whipping_response(
-        t, f, x_m=x, width_m=width, wet_mass_kg_m=wet_mass, shapes=phi,
+        t, f, x_m=x, width_m=width, wet_mass_kg_m=wet_mass, shapes=phi_all[:, : x.size],
         omega_rad_s=2 * np.pi * freq["wet_hz"][keep],
         zeta=np.where(modes >= 2, zeta, 0.0),
         generalised_mass_kg=gen_mass,
-        x_cuts_m=np.concatenate([cuts_named, cuts_all]),
-        initial_state=params["whipping"]["initial_state"], period_s=period,
+        x_cuts_m=np.concatenate([cuts_named, strips.edges_m]),
+        initial_state=params["whipping"]["initial_state"], period_s=sc["encounter_period_s"],
     )
-    nn = len(cuts_named)
+    res.update(t=t, modes=modes, mode_names=list(freq["name"][keep]), zeta=zeta, phi_ends=phi_all[:, x.size :],
+               cuts_named=cuts_named, cuts_all=strips.edges_m)
+    return res
+
+
+def tables(res: dict, paths: Paths, case_id: str, *, full: bool, period_s: float) -> dict:
+    """The ``whipping``, ``whipping_sections`` and (with ``full``) ``whipping_modes`` tables of a case."""
+    t, nn, cuts_all = res["t"], len(res["cuts_named"]), res["cuts_all"]
     v, mo = res["shear_n"], res["moment_nm"]
+    whip = {"t_s": t}
+    for i, key in enumerate(STATION_KEYS.values()):
+        whip[f"vbm_{key}_knm"] = mo[:, i] / 1e3
+    for i, key in enumerate(STATION_KEYS.values()):
+        whip[f"shear_{key}_kn"] = v[:, i] / 1e3
+    acc_ends = res["q_ddot"] @ res["phi_ends"]  # (nt, 2): AP, FP
+    whip["acceleration_ap_m_s2"] = acc_ends[:, 0]
+    whip["acceleration_fp_m_s2"] = acc_ends[:, 1]
+    rows = np.ones(t.size, bool) if full else last_period(t, period_s)
+    ts = t[rows]
+    sections = {
+        "t_s": np.repeat(ts, cuts_all.size),
+        "x_m": np.tile(cuts_all, ts.size),
+        "vbm_knm": mo[rows, nn:].ravel() / 1e3,
+        "shear_kn": v[rows, nn:].ravel() / 1e3,
+    }
+    out = {"whipping": (whip, paths.output("whipping", case_id)), "whipping_sections": (sections, paths.output("whipping_sections", case_id))}
+    if full:
+        modal = {
+            "t_s": np.tile(t, len(res["modes"])),
+            "mode": np.repeat(res["modes"], t.size),
+            "coordinate_m": res["q"].T.ravel(),
+            "velocity_m_s": res["q_dot"].T.ravel(),
+            "acceleration_m_s2": res["q_ddot"].T.ravel(),
+            "modal_force_n": res["modal_force"].T.ravel(),
+        }
+        out["whipping_modes"] = (modal, paths.output("whipping_modes", case_id))
+    return out
+
+
+def run_case(params: dict, paths: Paths, case_id: str, case: dict) -> None:
+    """Whipping of one case: modal response to the slam loads, shear and moment by force summation."""
+    sc = case_scalars(paths, case_id)
+    res = response(params, paths, case_id, sc)
+    mo, nn = res["moment_nm"], len(res["cuts_named"])
     peak = max(np.abs(mo).max(), 1e-300)
     log.info(
         "%d slam-load samples, %d modes (%s), damping ratio %.6f (log decrement %g), initial state %s; "
         "peak whipping VBM %.4g kN m; moment left at the ends %.3g %% of the peak",
-        t.size, len(modes), ", ".join(freq["name"][keep]), zeta, params["whipping"]["log_decrement"],
+        res["t"].size, len(res["modes"]), ", ".join(res["mode_names"]), res["zeta"], params["whipping"]["log_decrement"],
         params["whipping"]["initial_state"], peak / 1e3, 100 * max(abs(mo[:, nn]).max(), abs(mo[:, -1]).max()) / peak,
     )
-    whip = {"t_s": t}
-    for i, name in enumerate(named):
-        whip[f"vbm_{STATION_KEYS[name]}_knm"] = mo[:, i] / 1e3
-    for i, name in enumerate(named):
-        whip[f"shear_{STATION_KEYS[name]}_kn"] = v[:, i] / 1e3
-    acc_ends = res["q_ddot"] @ phi_ends  # (nt, 2): AP, FP
-    whip["acceleration_ap_m_s2"] = acc_ends[:, 0]
-    whip["acceleration_fp_m_s2"] = acc_ends[:, 1]
     full = table_enabled("whipping_modes", params)
-    rows = np.ones(t.size, bool) if full else last_period(t, period)
-    ts = t[rows]
-    tables = {
-        "whipping": (whip, paths.output("whipping", case_id)),
-        "whipping_sections": (
-            {
-                "t_s": np.repeat(ts, cuts_all.size),
-                "x_m": np.tile(cuts_all, ts.size),
-                "vbm_knm": mo[rows, nn:].ravel() / 1e3,
-                "shear_kn": v[rows, nn:].ravel() / 1e3,
-            },
-            paths.output("whipping_sections", case_id),
-        ),
-    }
-    if full:
-        tables["whipping_modes"] = (
-            {
-                "t_s": np.tile(t, len(modes)),
-                "mode": np.repeat(modes, t.size),
-                "coordinate_m": res["q"].T.ravel(),
-                "velocity_m_s": res["q_dot"].T.ravel(),
-                "acceleration_m_s2": res["q_ddot"].T.ravel(),
-                "modal_force_n": res["modal_force"].T.ravel(),
-            },
-            paths.output("whipping_modes", case_id),
-        )
-    io.write_tables(tables)
+    io.write_tables(tables(res, paths, case_id, full=full, period_s=sc["encounter_period_s"]))
 
 
 if __name__ == "__main__":
