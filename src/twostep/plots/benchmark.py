@@ -1,100 +1,164 @@
 """Figures after the study's: relative motion and midship VBM against wavelength and height,
 hogging and sagging distributions (Watanabe & Guedes Soares 1999, Figs. 3-6); the time histories
-of every case are in :mod:`twostep.plots.cases`."""
+of every case are in :mod:`twostep.plots.cases`. No pandas: the tables are read as numpy columns.
+
+The ``plot_benchmark`` job (:data:`twostep.stages.PLOTS`); run it without Snakemake as::
+
+    python -m twostep.plots.benchmark --config config.yaml [--root DIR]
+"""
 
 from __future__ import annotations
 
-import matplotlib
+from pathlib import Path
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import numpy as np
+from matplotlib.ticker import FixedLocator, MaxNLocator
 
-from twostep import io  # noqa: E402
-from twostep.stages import PLOTS, Paths, main  # noqa: E402
+from twostep import io
+from twostep.plots import new_figure, save
+from twostep.stages import PLOTS, Paths, main
 
 ELASTIC = ["A", "B", "C", "D", "E"]
 MARKERS = dict(zip(ELASTIC + ["F", "B*", "Linear"], "os^vDxP*"))
 
+#: Panels per row of the envelope figure [-].
+ENVELOPE_COLUMNS = 3
 
-def _study_points(ax, table, item, xcol, scale=None):
-    """Scatter the study's programs from the benchmark table; ``scale`` divides each row's value."""
+
+def _study_points(ax, table, item: str, x, scale=None) -> None:
+    """Scatter the study's programs from the ``table3`` columns against ``x`` (one value per row).
+
+    ``scale`` (one value per row, or None) divides each row's value.
+    """
+    is_item = table["item"] == item
     for p in ELASTIC + ["Linear"]:
-        col = f"study_{p}"
-        sel = table[(table["item"] == item) & table[col].notna()]
-        if sel.empty:
+        value = table[f"study_{p}"]
+        sel = is_item & np.isfinite(value)
+        if not sel.any():
             continue
-        y = sel[col] / (scale(sel) if scale else 1.0)
-        ax.plot(sel[xcol], y, MARKERS[p], ls="none", mfc="none" if p != "Linear" else "k",
+        y = value[sel] / (scale[sel] if scale is not None else 1.0)
+        ax.plot(x[sel], y, MARKERS[p], ls="none", mfc="none" if p != "Linear" else "k",
                 color="k" if p == "Linear" else None, label=f"study {p}")
 
 
-def figure_relative_motion_vs_wavelength(tf, table, length_m, path):
-    """Fig. 3: double amplitude of the relative motion at the FP over H, against lambda/L."""
-    sel = tf[tf["quantity"] == "relative_motion"]
-    fp = sel[np.isclose(sel["x_m"], sel["x_m"].max())].sort_values("wavelength_over_length")
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    ax.plot(fp["wavelength_over_length"], fp["amplitude"], "k-", label="twostep linear (per unit amplitude)")
-    if not table.empty:
-        _study_points(ax, table, "RwFP", "wavelength_over_length",
-                      scale=lambda s: s["wavelength_over_length"] * length_m / s["wavelength_over_height"])
+def _fp_relative_motion(tf) -> tuple[np.ndarray, np.ndarray]:
+    """lambda/L and the amplitude per unit wave amplitude of the relative motion at the FP, by wavelength."""
+    rm = tf.where(tf["quantity"] == "relative_motion")
+    fp = rm.where(np.isclose(rm["x_m"], rm["x_m"].max()))
+    order = np.argsort(fp["wavelength_over_length"], kind="stable")
+    return fp["wavelength_over_length"][order], fp["amplitude"][order]
+
+
+def figure_relative_motion_vs_wavelength(tf, table, length_m: float, path) -> None:
+    """Fig. 3: double amplitude of the relative motion at the FP over H, against lambda/L.
+
+    Parameters
+    ----------
+    tf, table : mapping of str to ndarray
+        The ``transfer_functions`` and ``table3`` tables (columns).
+    length_m : float
+        Lpp [m].
+    path : str or path-like
+        PNG file to write.
+    """
+    wl, amp = _fp_relative_motion(tf)
+    fig = new_figure((7, 4.5))
+    fig.subplots_adjust(left=0.1, right=0.97, bottom=0.12, top=0.92)
+    ax = fig.add_subplot()
+    ax.plot(wl, amp, "k-", label="twostep linear (per unit amplitude)")
+    if table.n_rows:
+        height_m = table["wavelength_over_length"] * length_m / table["wavelength_over_height"]
+        _study_points(ax, table, "RwFP", table["wavelength_over_length"], scale=height_m)
     ax.set_xlabel("wavelength / Lpp [-]")
     ax.set_ylabel("RwFP double amplitude / H [-]")
-    ax.set_title("Relative motion at the FP (cf. the study's Fig. 3)")
+    ax.set_title("Relative motion at the FP (cf. the study's Fig. 3)", y=1.0)  # y given: no title placement
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=2)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
-def _by_height(summaries, cases, item, column, ratio=1.0):
+def _by_height(summaries, cases, item: str, column: str, ratio: float) -> np.ndarray:
+    """Rows (H/lambda, value of ``item`` in ``column``) of the cases at lambda/L = ``ratio``, by steepness."""
     rows = []
     for cid, s in summaries.items():
         c = cases[cid]
         if np.isclose(c["wavelength_over_length"], ratio):
-            v = s.set_index("item").loc[item, column]
-            rows.append((1.0 / c["wavelength_over_height"], v))
+            rows.append((1.0 / c["wavelength_over_height"], float(s[column][s["item"] == item][0])))
     return np.array(sorted(rows)).T if rows else np.empty((2, 0))
 
 
-def figure_vs_height(summaries, cases, table, path, *, ratio=1.0):
-    """Figs. 4 and 5: relative motion at the FP and midship VBM against wave steepness at lambda/L = ``ratio``."""
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.5))
-    tb = table[np.isclose(table["wavelength_over_length"], ratio)] if not table.empty else table
-    if not tb.empty:
-        tb = tb.assign(steepness=1.0 / tb["wavelength_over_height"])
+def figure_vs_height(summaries, cases, table, path, *, ratio: float = 1.0) -> None:
+    """Figs. 4 and 5: relative motion at the FP and midship VBM against wave steepness at lambda/L = ``ratio``.
+
+    Parameters
+    ----------
+    summaries : mapping
+        Case id -> its ``summary`` table (columns).
+    cases : mapping
+        Case id -> case parameters (``wavelength_over_length``, ``wavelength_over_height``).
+    table : mapping of str to ndarray
+        The ``table3`` table (columns).
+    path : str or path-like
+        PNG file to write.
+    ratio : float
+        lambda/L of the cases drawn [-].
+    """
+    fig = new_figure((11, 4.5))
+    fig.subplots_adjust(left=0.065, right=0.985, bottom=0.12, top=0.92, wspace=0.2)
+    a1, a2 = fig.subplots(1, 2)
+    tb = table.where(np.isclose(table["wavelength_over_length"], ratio)) if table.n_rows else table
+    steepness = 1.0 / tb["wavelength_over_height"] if tb.n_rows else None
     h, lin = _by_height(summaries, cases, "RwFP", "linear", ratio)
     a1.plot(h, lin, "k-o", label="twostep linear")
-    if not tb.empty:
-        _study_points(a1, tb, "RwFP", "steepness")
+    if tb.n_rows:
+        _study_points(a1, tb, "RwFP", steepness)
     a1.set_xlabel("H / wavelength [-]")
     a1.set_ylabel("RwFP double amplitude [m]")
-    a1.set_title(f"Relative motion at the FP, lambda/L = {ratio:g} (cf. Fig. 4)")
+    a1.set_title(f"Relative motion at the FP, lambda/L = {ratio:g} (cf. Fig. 4)", y=1.0)
     for col, style, label in (("linear", "k-o", "twostep linear"), ("two_step", "r-s", "twostep two-step")):
         h, v = _by_height(summaries, cases, "VBM5", col, ratio)
         a2.plot(h, v / 1e3, style, label=label)
     for item, style in (("VBM5_hogging", "b--^"), ("VBM5_sagging", "m--v")):
         h, v = _by_height(summaries, cases, item, "two_step", ratio)
         a2.plot(h, 2 * v / 1e3, style, label=f"2 x {item.split('_')[1]} peak, two-step")
-    if not tb.empty:
-        _study_points(a2, tb, "VBM5", "steepness", scale=lambda s: 1e3)  # kN m -> MN m
+    if tb.n_rows:
+        _study_points(a2, tb, "VBM5", steepness, scale=np.full(tb.n_rows, 1e3))  # kN m -> MN m
     a2.set_xlabel("H / wavelength [-]")
     a2.set_ylabel("VBM5 double amplitude [MN m]")
-    a2.set_title(f"Midship VBM, lambda/L = {ratio:g} (cf. Fig. 5)")
+    a2.set_title(f"Midship VBM, lambda/L = {ratio:g} (cf. Fig. 5)", y=1.0)
     for a in (a1, a2):
         a.grid(alpha=0.3)
-        a.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    a1.legend(fontsize=7)
+    # the study's markers are those of the left panel: our curves only (each entry costs drawing time)
+    ours = [h for h in a2.get_lines() if h.get_label().startswith(("twostep", "2 x"))]
+    a2.legend(handles=ours, fontsize=7, title="study points: markers as on the left", title_fontsize=7)
+    save(fig, path, dpi=120)
 
 
-def figure_envelopes(envelopes, cases, length_m, path):
-    """Fig. 6: largest hogging and sagging moment along the hull, linear and total, per case."""
+def figure_envelopes(envelopes, length_m: float, path) -> None:
+    """Fig. 6: largest hogging and sagging moment along the hull, linear and total, per case.
+
+    One panel per case, in rows of at most :data:`ENVELOPE_COLUMNS`, each with its own VBM scale
+    (the moments of the cases differ by two orders of magnitude).
+
+    Parameters
+    ----------
+    envelopes : mapping
+        Case id -> its ``envelope`` table (columns), in the order of the panels.
+    length_m : float
+        Lpp [m].
+    path : str or path-like
+        PNG file to write.
+    """
     ids = list(envelopes)
-    fig, axes = plt.subplots(1, len(ids), figsize=(3.2 * len(ids), 4), sharey=True, squeeze=False)
-    for ax, cid in zip(axes[0], ids):
+    n_rows = max(1, -(-len(ids) // ENVELOPE_COLUMNS))
+    n_cols = min(ENVELOPE_COLUMNS, max(1, len(ids)))
+    height = 2.6 * n_rows + 1.1
+    fig = new_figure((3.8 * n_cols, height))
+    fig.subplots_adjust(left=0.085, right=0.985, bottom=0.55 / height, top=1 - 0.8 / height, wspace=0.27, hspace=0.3)
+    axes = fig.subplots(n_rows, n_cols, sharex=True, squeeze=False)
+    axes[0][0].xaxis.set_major_locator(FixedLocator([0.0, 0.25, 0.5, 0.75, 1.0]))  # shared by all
+    for ax, cid in zip(axes.ravel(), ids):
         e = envelopes[cid]
         xl = e["x_m"] / length_m
         ax.plot(xl, e["hogging_total_knm"] / 1e3, "b-", label="hogging, total")
@@ -102,30 +166,37 @@ def figure_envelopes(envelopes, cases, length_m, path):
         ax.plot(xl, e["hogging_linear_knm"] / 1e3, "b:", label="hogging, linear")
         ax.plot(xl, -e["sagging_linear_knm"] / 1e3, "r:", label="sagging, linear")
         ax.axhline(0, color="k", lw=0.5)
-        ax.set_title(cid, fontsize=9)
-        ax.set_xlabel("x / Lpp from AP [-]")
+        ax.set_title(cid, fontsize=9, pad=3, y=1.0)
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("VBM [MN m] (hogging +)")
-    axes[0][0].legend(fontsize=7)
-    fig.suptitle("Hogging and sagging moment along the hull (cf. the study's Fig. 6)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+        ax.yaxis.set_major_locator(MaxNLocator(4, steps=[1, 2, 2.5, 5, 10]))  # few ticks: each costs ~1 ms
+    for ax in axes.ravel()[len(ids):]:
+        ax.set_visible(False)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("VBM [MN m] (hogging +)")
+    for ax in axes[-1]:
+        ax.set_xlabel("x / Lpp from AP [-]")
+    fig.suptitle("Hogging and sagging moment along the hull (cf. the study's Fig. 6)", y=1 - 0.12 / height)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1 - 0.38 / height), ncol=4, fontsize=8,
+               frameon=False)
+    save(fig, path, dpi=100)
 
 
 def run(params: dict, paths: Paths, cases: dict) -> None:
-    """The study-like aggregate figures from the benchmark table, the summaries, envelopes and transfer functions."""
-    fig3, fig45, fig6 = (paths.root / f for f in PLOTS["plot_benchmark"].figures)
-    fig3.parent.mkdir(parents=True, exist_ok=True)
+    """The study-like aggregate figures from the benchmark table, the summaries, envelopes and transfer functions.
+
+    ``params``: ``ship.length_m``; ``cases``: case id -> case parameters, every case of the run.
+    """
+    fig3, fig45, fig6 = (Path(paths.root) / f for f in PLOTS["plot_benchmark"].figures)
     length_m = float(params["ship"]["length_m"])
-    table = io.read_frame(paths.input("table3"), "table3")
-    summaries = {cid: io.read_frame(paths.input("summary", cid), "summary") for cid in cases}
-    envelopes = {cid: io.read_frame(paths.input("envelope", cid), "envelope") for cid in cases}
-    tf = io.read_frame(paths.input("transfer_functions"), "transfer_functions")
+    table = io.read_table(paths.input("table3"), "table3")
+    summaries = {cid: io.read_table(paths.input("summary", cid), "summary") for cid in cases}
+    envelopes = {cid: io.read_table(paths.input("envelope", cid), "envelope") for cid in cases}
+    tf = io.read_table(paths.input("transfer_functions"), "transfer_functions")
     figure_relative_motion_vs_wavelength(tf, table, length_m, fig3)
     ratios = sorted({c["wavelength_over_length"] for c in cases.values()}, key=lambda r: abs(r - 1.0))
     figure_vs_height(summaries, cases, table, fig45, ratio=ratios[0])
-    figure_envelopes(envelopes, cases, length_m, fig6)
+    figure_envelopes(envelopes, length_m, fig6)
 
 
 if __name__ == "__main__":

@@ -3,25 +3,26 @@
 Run by the ``plot_hydro`` rule, or as a module::
 
     python -m twostep.plots.hydro --config config.yaml [--root DIR]
+
+No pandas: the tables are read as numpy columns.
 """
 
 from __future__ import annotations
 
 import logging
+from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from twostep import GRAVITY_M_S2, io  # noqa: E402
-from twostep.stages import PLOTS, Paths, main  # noqa: E402
+from twostep import GRAVITY_M_S2, io
+from twostep.plots import new_figure, save
+from twostep.stages import PLOTS, Paths, main
 
 log = logging.getLogger(__name__)
 
 
 def _pick(strips: np.ndarray, x: np.ndarray, targets_x: list[float]) -> list[int]:
+    """The strips nearest each of ``targets_x`` [m], each once, in the order of the targets."""
     out = []
     for tx in targets_x:
         s = int(strips[np.argmin(np.abs(x - tx))])
@@ -30,58 +31,84 @@ def _pick(strips: np.ndarray, x: np.ndarray, targets_x: list[float]) -> list[int
     return out
 
 
+def _two_panels(title: str):
+    """A figure of two panels side by side with fixed margins, and its title."""
+    fig = new_figure((10, 4))
+    fig.subplots_adjust(left=0.07, right=0.985, bottom=0.13, top=0.9, wspace=0.2)
+    fig.suptitle(title, y=0.975)
+    return fig, fig.subplots(1, 2)
+
+
 def plot_coefficients(coeffs, sections, path, *, length_m: float, rho_kg_m3: float) -> None:
     """a33 and b33 (Vugts' non-dimensional forms) against omega' = omega sqrt(B/2g) for a few sections.
 
     a33' = a33/(rho A), b33' = b33/(rho A) sqrt(B/2g), A the section area at the design draught.
     Sections near square stations 1, 2.5, 5, 7.5 and 9 (x = n L/10).
+
+    Parameters
+    ----------
+    coeffs, sections : mapping of str to ndarray
+        The ``sectional_coefficients`` and ``sections`` tables (columns).
+    path : str or path-like
+        PNG file to write.
+    length_m : float
+        Lpp [m].
+    rho_kg_m3 : float
+        Water density [kg/m^3].
     """
-    strips = sections["strip"].to_numpy()
-    x = sections["x_m"].to_numpy()
+    strips, x = sections["strip"], sections["x_m"]
     chosen = _pick(strips, x, [0.1 * length_m, 0.25 * length_m, 0.5 * length_m, 0.75 * length_m, 0.9 * length_m])
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    fig, axes = _two_panels("Heave added mass and damping of S175 sections (Ursell-Tasai, close-fit mapping)")
     for s in chosen:
-        row = sections[sections["strip"] == s].iloc[0]
-        if row["area_m2"] <= 0:
+        i = int(np.flatnonzero(strips == s)[0])
+        area, breadth, draught = sections["area_m2"][i], sections["breadth_m"][i], sections["draught_m"][i]
+        if area <= 0:
             continue
-        c = coeffs[coeffs["strip"] == s]
-        scale = np.sqrt(row["breadth_m"] / (2 * GRAVITY_M_S2))
-        w = c["omega_rad_s"].to_numpy() * scale
-        label = f"x/L = {row['x_m'] / length_m:.3f} (B/T = {row['breadth_m'] / row['draught_m']:.2f})"
-        axes[0].plot(w, c["a33_kg_m"] / (rho_kg_m3 * row["area_m2"]), label=label)
-        axes[1].plot(w, c["b33_kg_m_s"] / (rho_kg_m3 * row["area_m2"]) * scale, label=label)
-    axes[0].set_ylabel(r"$a_{33}/(\rho A)$ [-]")
-    axes[1].set_ylabel(r"$b_{33}/(\rho A)\,\sqrt{B/2g}$ [-]")
+        rows = coeffs["strip"] == s
+        scale = np.sqrt(breadth / (2 * GRAVITY_M_S2))
+        w = coeffs["omega_rad_s"][rows] * scale
+        label = f"x/L = {x[i] / length_m:.3f} (B/T = {breadth / draught:.2f})"
+        axes[0].plot(w, coeffs["a33_kg_m"][rows] / (rho_kg_m3 * area), label=label)
+        axes[1].plot(w, coeffs["b33_kg_m_s"][rows] / (rho_kg_m3 * area) * scale, label=label)
+    # unicode rather than mathtext: the same symbols without the mathtext parser's start-up
+    axes[0].set_ylabel("a₃₃/(ρA) [-]")
+    axes[1].set_ylabel("b₃₃/(ρA) √(B/2g) [-]")
     for ax in axes:
-        ax.set_xlabel(r"$\omega\sqrt{B/2g}$ [-]")
+        ax.set_xlabel("ω √(B/2g) [-]")
         ax.grid(True, alpha=0.3)
     axes[0].set_ylim(bottom=0)
     axes[0].legend(fontsize=8)
-    fig.suptitle("Heave added mass and damping of S175 sections (Ursell-Tasai, close-fit mapping)")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
 def plot_impact(impact, sections, path, *, length_m: float) -> None:
-    """m_inf and dm_inf/dd against the immersion d for the bow sections (x > 0.8 L)."""
-    bow = sections[sections["x_m"] > 0.8 * length_m]["strip"].to_numpy()
+    """m_inf and dm_inf/dd against the immersion d for the bow sections (x > 0.8 L), at most six of them.
+
+    Parameters
+    ----------
+    impact, sections : mapping of str to ndarray
+        The ``impact_added_mass`` and ``sections`` tables (columns).
+    path : str or path-like
+        PNG file to write.
+    length_m : float
+        Lpp [m].
+    """
+    bow = sections["strip"][sections["x_m"] > 0.8 * length_m]
     if bow.size > 6:
         bow = bow[np.linspace(0, bow.size - 1, 6).round().astype(int)]
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    fig, axes = _two_panels("Infinite-frequency added mass of the bow sections against immersion")
     for s in bow:
-        t = impact[impact["strip"] == s]
-        label = f"x/L = {t['x_m'].iloc[0] / length_m:.3f}"
-        axes[0].plot(t["draught_m"], t["m_inf_kg_m"] / 1e3, label=label)
-        axes[1].plot(t["draught_m"], t["dm_inf_dd_kg_m2"] / 1e3, label=label)
-    axes[0].set_ylabel(r"$m_\infty$ [t/m]")
-    axes[1].set_ylabel(r"$dm_\infty/dd$ [t/m$^2$]")
+        rows = impact["strip"] == s
+        label = f"x/L = {impact['x_m'][rows][0] / length_m:.3f}"
+        axes[0].plot(impact["draught_m"][rows], impact["m_inf_kg_m"][rows] / 1e3, label=label)
+        axes[1].plot(impact["draught_m"][rows], impact["dm_inf_dd_kg_m2"][rows] / 1e3, label=label)
+    axes[0].set_ylabel("m∞ [t/m]")
+    axes[1].set_ylabel("dm∞/dd [t/m²]")
     for ax in axes:
         ax.set_xlabel("immersion d from the keel [m]")
         ax.grid(True, alpha=0.3)
     axes[0].legend(fontsize=8)
-    fig.suptitle("Infinite-frequency added mass of the bow sections against immersion")
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
 def run(params: dict, paths: Paths, cases: dict) -> None:
@@ -89,15 +116,14 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
 
     ``params``: ``ship.length_m`` and ``ship.water_density_kg_m3``; ``cases`` is not used.
     """
-    fig_coefficients, fig_impact = (paths.root / f for f in PLOTS["plot_hydro"].figures)
-    coeffs = io.read_frame(paths.input("sectional_coefficients"), "sectional_coefficients")
-    impact = io.read_frame(paths.input("impact_added_mass"), "impact_added_mass")
-    sections = io.read_frame(paths.input("sections"), "sections")
-    for p in (fig_coefficients, fig_impact):
-        p.parent.mkdir(parents=True, exist_ok=True)
+    fig_coefficients, fig_impact = (Path(paths.root) / f for f in PLOTS["plot_hydro"].figures)
+    coeffs = io.read_table(paths.input("sectional_coefficients"), "sectional_coefficients")
+    impact = io.read_table(paths.input("impact_added_mass"), "impact_added_mass")
+    sections = io.read_table(paths.input("sections"), "sections")
     ship = params["ship"]
     length_m = float(ship["length_m"])
-    plot_coefficients(coeffs, sections, fig_coefficients, length_m=length_m, rho_kg_m3=float(ship["water_density_kg_m3"]))
+    rho_kg_m3 = float(ship["water_density_kg_m3"])
+    plot_coefficients(coeffs, sections, fig_coefficients, length_m=length_m, rho_kg_m3=rho_kg_m3)
     plot_impact(impact, sections, fig_impact, length_m=length_m)
     log.info("wrote %s, %s", fig_coefficients, fig_impact)
 

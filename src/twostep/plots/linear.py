@@ -3,30 +3,29 @@
 The ``plot_linear`` job (:data:`twostep.stages.PLOTS`); run it without Snakemake as::
 
     python -m twostep.plots.linear --config config.yaml [--root DIR]
+
+No pandas: the tables are read as numpy columns, the study's Table 3 with the standard library.
 """
 
 from __future__ import annotations
 
+import csv
 import logging
 from importlib import resources
 from pathlib import Path
 from typing import Mapping
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
-
-from twostep import GRAVITY_M_S2, io  # noqa: E402
-from twostep.quantities import KN_PER_TF  # noqa: E402
-from twostep.stages import PLOTS, Paths, main  # noqa: E402
+from twostep import GRAVITY_M_S2, io
+from twostep.plots import new_figure, save
+from twostep.quantities import KN_PER_TF
+from twostep.stages import PLOTS, Paths, main
 
 log = logging.getLogger(__name__)
 
 
-def study_linear_points(length_m: float, vbm_unit: str = "tf m") -> pd.DataFrame:
+def study_linear_points(length_m: float, vbm_unit: str = "tf m") -> io.Columns:
     """The ``Linear`` column of Watanabe & Guedes Soares (1999) Table 3, per unit wave amplitude.
 
     Double amplitudes become amplitudes per unit wave amplitude with A = H/2; pitch becomes
@@ -35,67 +34,57 @@ def study_linear_points(length_m: float, vbm_unit: str = "tf m") -> pd.DataFrame
 
     Returns
     -------
-    DataFrame
-        wavelength_over_length, waveheight_over_wavelength, item, value (heave/A [-],
-        pitch/(kA) [-], RwFP/A [-], VBM5 [N m/m]).
+    Columns
+        wavelength_over_length, waveheight_over_wavelength (text, ``1/30``), item, value
+        (heave/A [-], pitch/(kA) [-], RwFP/A [-], VBM5 [N m/m]): the rows of PITCH, RwFP and VBM5.
     """
     if vbm_unit not in ("tf m", "kN m"):
         raise ValueError(f"vbm_unit = {vbm_unit!r}: expected 'tf m' or 'kN m'")
     path = resources.files("twostep") / "data" / "watanabe1999_table3.csv"
-    t3 = pd.read_csv(str(path), comment="#")
-    lin = t3[t3["program"] == "Linear"].copy()
-    h_over_l = lin["waveheight_over_wavelength"].map(lambda s: 1.0 / float(str(s).split("/")[1]))
-    lam = lin["wavelength_over_L"] * length_m
-    amp = h_over_l * lam / 2.0
-    half = lin["double_amplitude"] / 2.0
-    value = pd.Series(np.nan, index=lin.index)
-    is_pitch = lin["item"] == "PITCH"
-    value[is_pitch] = np.radians(half[is_pitch]) / (np.pi * h_over_l[is_pitch])
-    is_rw = lin["item"] == "RwFP"
-    value[is_rw] = half[is_rw] / amp[is_rw]
-    is_m = lin["item"] == "VBM5"
+    with path.open(newline="") as fh:
+        rows = [r for r in csv.DictReader(line for line in fh if not line.startswith("#")) if r["program"] == "Linear"]
+    rows = [r for r in rows if r["item"] in ("PITCH", "RwFP", "VBM5")]
+    wl = np.array([float(r["wavelength_over_L"]) for r in rows])
+    h_over_l = np.array([1.0 / float(r["waveheight_over_wavelength"].split("/")[1]) for r in rows])
+    item = np.array([r["item"] for r in rows], dtype=object)
+    half = np.array([float(r["double_amplitude"]) for r in rows]) / 2.0
+    amp = h_over_l * wl * length_m / 2.0
     factor = KN_PER_TF * 1e3 if vbm_unit == "tf m" else 1e3
-    value[is_m] = half[is_m] * factor / amp[is_m]
-    out = pd.DataFrame(
-        {
-            "wavelength_over_length": lin["wavelength_over_L"],
-            "waveheight_over_wavelength": lin["waveheight_over_wavelength"],
-            "item": lin["item"],
-            "value": value,
-        }
-    )
-    return out.dropna().reset_index(drop=True)
+    value = np.where(item == "PITCH", np.radians(half) / (np.pi * h_over_l),
+                     np.where(item == "RwFP", half / amp, half * factor / amp))
+    return io.Columns(wavelength_over_length=wl, waveheight_over_wavelength=np.array(
+        [r["waveheight_over_wavelength"] for r in rows], dtype=object), item=item, value=value)
 
 
-def _curve(tf: pd.DataFrame, quantity: str, x=None):
+def _curve(tf, quantity: str, x=None):
     """lambda/L, amplitude and rows of ``quantity`` (at the tabulated position nearest ``x``), by wavelength."""
-    sel = tf[tf["quantity"] == quantity]
+    sel = tf.where(tf["quantity"] == quantity)
     if x is not None:
         xs = np.unique(sel["x_m"])
         x_near = xs[np.argmin(np.abs(xs - x))]
-        sel = sel[np.isclose(sel["x_m"], x_near)]
-    sel = sel.sort_values("wavelength_over_length")
-    return sel["wavelength_over_length"].to_numpy(), sel["amplitude"].to_numpy(), sel
+        sel = sel.where(np.isclose(sel["x_m"], x_near))
+    sel = sel.where(np.argsort(sel["wavelength_over_length"], kind="stable"))
+    return sel["wavelength_over_length"], sel["amplitude"], sel
 
 
-def _panel(ax, tf: pd.DataFrame, pts: pd.DataFrame, panel: tuple, scale_m: float, vbm_unit: str) -> None:
+def _panel(ax, tf, pts, panel: tuple, scale_m: float, vbm_unit: str) -> None:
     """One panel: our transfer function and, if the panel has a Table 3 item, the study's points."""
     qty, x, label, item, factor = panel
     wl, amp, sel = _curve(tf, qty, x)
     if qty == "pitch":
-        y = amp / (2 * np.pi / sel["wavelength_m"].to_numpy())
+        y = amp / (2 * np.pi / sel["wavelength_m"])
     else:
         y = amp * factor
     ax.plot(wl, y, "-", color="C0", label="twostep, linear strip theory")
     if item is not None:
-        p = pts[pts["item"] == item]
-        yv = p["value"].to_numpy() / scale_m if item == "VBM5" else p["value"].to_numpy()
+        p = pts.where(pts["item"] == item)
+        yv = p["value"] / scale_m if item == "VBM5" else p["value"]
         for hl, marker in (("1/30", "o"), ("1/20", "s")):
-            m = (p["waveheight_over_wavelength"] == hl).to_numpy()
-            lab = f"study 'Linear', H/$\\lambda$ = {hl}"
+            m = p["waveheight_over_wavelength"] == hl
+            lab = f"study 'Linear', H/λ = {hl}"
             if item == "VBM5":
                 lab += f" (read as {vbm_unit})"
-            ax.plot(p["wavelength_over_length"].to_numpy()[m], yv[m], marker, mfc="none", color="C3", label=lab)
+            ax.plot(p["wavelength_over_length"][m], yv[m], marker, mfc="none", color="C3", label=lab)
     ax.set_ylabel(label)
     ax.grid(True, alpha=0.3)
     ax.set_xlim(wl.min(), wl.max())
@@ -104,7 +93,7 @@ def _panel(ax, tf: pd.DataFrame, pts: pd.DataFrame, panel: tuple, scale_m: float
 
 
 def plot_transfer_functions(
-    tf: pd.DataFrame,
+    tf,
     output_png,
     *,
     length_m: float,
@@ -117,8 +106,8 @@ def plot_transfer_functions(
 
     Parameters
     ----------
-    tf : DataFrame
-        The ``transfer_functions`` table.
+    tf : mapping of str to ndarray
+        The ``transfer_functions`` table (columns).
     output_png : path
         Figure to write.
     length_m, breadth_m : float
@@ -134,25 +123,25 @@ def plot_transfer_functions(
     L = float(length_m)
     scale_m = water_density_kg_m3 * GRAVITY_M_S2 * breadth_m * L**2
     pts = study_linear_points(L, vbm_unit)
-    fig, axes = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True)
+    fig = new_figure((10, 7.5))
+    fig.subplots_adjust(left=0.08, right=0.985, bottom=0.08, top=0.93, wspace=0.22, hspace=0.08)
+    axes = fig.subplots(2, 2, sharex=True)
+    # unicode rather than mathtext: the same symbols without the mathtext parser's start-up
     panels = [
         ("heave", None, "heave / A [-]", None, 1.0),
         ("pitch", None, "pitch / (k A) [-]", "PITCH", None),
         ("relative_motion", L, "relative motion at FP / A [-]", "RwFP", 1.0),
-        ("bending_moment", 0.5 * L, r"VBM at SS5 / ($\rho g B L^2 A$) [-]", "VBM5", 1.0 / scale_m),
+        ("bending_moment", 0.5 * L, "VBM at SS5 / (ρ g B L² A) [-]", "VBM5", 1.0 / scale_m),
     ]
     for ax, panel in zip(axes.ravel(), panels):
         _panel(ax, tf, pts, panel, scale_m, vbm_unit)
     for ax in axes[1]:
-        ax.set_xlabel(r"$\lambda / L$ [-]")
+        ax.set_xlabel("λ / L [-]")
     title = "S175-type hull in regular head waves: linear transfer functions"
     if froude_number is not None:
         title += f", Fn = {froude_number:g}"
-    fig.suptitle(title)
-    fig.tight_layout()
-    Path(output_png).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(output_png, dpi=120)
-    plt.close(fig)
+    fig.suptitle(title, y=0.98)
+    save(fig, output_png, dpi=120)
     log.info("wrote %s", output_png)
 
 
@@ -170,7 +159,7 @@ def run(params: Mapping, paths: Paths, cases: Mapping) -> None:
         Unused.
     """
     ship = params["ship"]
-    tf = io.read_table(paths.input("transfer_functions"), "transfer_functions").to_pandas()
+    tf = io.read_table(paths.input("transfer_functions"), "transfer_functions")
     (figure,) = PLOTS["plot_linear"].figures
     plot_transfer_functions(
         tf, Path(paths.root) / figure, length_m=ship["length_m"], breadth_m=ship["breadth_m"],

@@ -3,18 +3,19 @@
 Run by the ``plot_modes`` job, or without Snakemake::
 
     python -m twostep.plots.modes --config config.yaml [--root DIR]
+
+No pandas: the tables are read as numpy columns.
 """
 
 from __future__ import annotations
 
-import matplotlib
+from pathlib import Path
 
-matplotlib.use("Agg")
+import numpy as np
 
-import matplotlib.pyplot as plt  # noqa: E402
-
-from twostep import io  # noqa: E402
-from twostep.stages import PLOTS, Paths, main  # noqa: E402
+from twostep import io
+from twostep.plots import new_figure, save
+from twostep.stages import PLOTS, Paths, main
 
 
 def plot_mode_shapes(frequencies, shapes, path, *, n_modes: int = 3) -> None:
@@ -22,20 +23,24 @@ def plot_mode_shapes(frequencies, shapes, path, *, n_modes: int = 3) -> None:
 
     Parameters
     ----------
-    frequencies : DataFrame
-        The ``mode_frequencies`` table.
-    shapes : DataFrame
-        The ``mode_shapes`` table.
+    frequencies : mapping of str to ndarray
+        The ``mode_frequencies`` table (columns).
+    shapes : mapping of str to ndarray
+        The ``mode_shapes`` table (columns).
     path : str or path-like
         PNG file to write.
     n_modes : int
         Elastic modes to draw (from the 2-node mode on) [-].
     """
-    elastic = frequencies[frequencies["mode"] >= 2].sort_values("mode").head(n_modes)
-    fig, (ax_w, ax_m) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
-    for row in elastic.itertuples():
-        s = shapes[shapes["mode"] == row.mode].sort_values("x_m")
-        label = f"{row.name}: wet {row.wet_hz:.3f} Hz, dry {row.dry_hz:.3f} Hz"
+    elastic = frequencies.where(frequencies["mode"] >= 2)
+    elastic = elastic.where(np.argsort(elastic["mode"], kind="stable")[:n_modes])
+    fig = new_figure((8, 7))
+    fig.subplots_adjust(left=0.11, right=0.98, bottom=0.08, top=0.94, hspace=0.08)
+    ax_w, ax_m = fig.subplots(2, 1, sharex=True)
+    for mode, name, wet, dry in zip(elastic["mode"], elastic["name"], elastic["wet_hz"], elastic["dry_hz"]):
+        s = shapes.where(shapes["mode"] == mode)
+        s = s.where(np.argsort(s["x_m"], kind="stable"))
+        label = f"{name}: wet {wet:.3f} Hz, dry {dry:.3f} Hz"
         ax_w.plot(s["x_m"], s["deflection_m"], label=label)
         ax_m.plot(s["x_m"], s["bending_moment_nm"] / 1e6, label=label)
     for ax in (ax_w, ax_m):
@@ -44,11 +49,9 @@ def plot_mode_shapes(frequencies, shapes, path, *, n_modes: int = 3) -> None:
     ax_w.set_ylabel("deflection w [m per m at FP]")
     ax_m.set_ylabel("bending moment, hog + [MN m per m at FP]")
     ax_m.set_xlabel("x from AP [m]")
-    ax_w.set_title("Wet vertical modes of the hull girder, scaled to unit deflection at the FP")
+    ax_w.set_title("Wet vertical modes of the hull girder, scaled to unit deflection at the FP", y=1.0)
     ax_w.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    save(fig, path, dpi=120)
 
 
 def run(params: dict, paths: Paths, cases: dict) -> None:
@@ -56,10 +59,9 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
 
     ``params`` and ``cases`` are not used (one figure for the run).
     """
-    (figure,) = (paths.root / f for f in PLOTS["plot_modes"].figures)
-    figure.parent.mkdir(parents=True, exist_ok=True)
-    freq = io.read_frame(paths.input("mode_frequencies"), "mode_frequencies")
-    shapes = io.read_frame(paths.input("mode_shapes"), "mode_shapes")
+    (figure,) = (Path(paths.root) / f for f in PLOTS["plot_modes"].figures)
+    freq = io.read_table(paths.input("mode_frequencies"), "mode_frequencies")
+    shapes = io.read_table(paths.input("mode_shapes"), "mode_shapes")
     plot_mode_shapes(freq, shapes, figure)
 
 
