@@ -51,6 +51,8 @@ class Stage:
         :func:`code_files`); empty for every stage today.
     files : tuple of str
         Config keys naming input files the stage reads (``ship.offsets_csv``); null keys name none.
+    data : tuple of str
+        Files of the package's ``data`` folder the stage reads (the study's Table 3).
     """
 
     name: str
@@ -60,6 +62,7 @@ class Stage:
     per_case: bool = False
     code: tuple[str, ...] = ()
     files: tuple[str, ...] = ()
+    data: tuple[str, ...] = ()
 
     @property
     def module(self) -> str:
@@ -139,6 +142,7 @@ STAGES: dict[str, Stage] = {
             inputs=("summary",),
             outputs=("table3", "vbm_unit"),
             keys=(),
+            data=("watanabe1999_table3.csv",),
         ),
     ]
 }
@@ -161,6 +165,7 @@ class Plot:
     per_case: bool = False
     code: tuple[str, ...] = ()
     files: tuple[str, ...] = ()
+    data: tuple[str, ...] = ()
 
 
 PLOTS: dict[str, Plot] = {
@@ -179,6 +184,7 @@ PLOTS: dict[str, Plot] = {
             inputs=("transfer_functions",),
             figures=("results/figures/transfer_functions.png",),
             keys=("ship.length_m", "ship.breadth_m", "ship.water_density_kg_m3", "speed.froude_number"),
+            data=("watanabe1999_table3.csv",),
         ),
         Plot(
             "plot_modes",
@@ -248,7 +254,8 @@ def params_json(config: Mapping, name: str) -> str:
 
 
 def input_files(config: Mapping, name: str) -> list[str]:
-    """The files named in the config that stage ``name`` reads (the embedded S175 offsets if none)."""
+    """The files named in the config that stage ``name`` reads (the embedded S175 offsets if none),
+    and the package data files it reads."""
     from twostep.config import offsets_file
 
     out = []
@@ -256,7 +263,8 @@ def input_files(config: Mapping, name: str) -> list[str]:
         path = offsets_file(config) if key == "ship.offsets_csv" else _get(config, key)
         if path is not None:
             out.append(str(path))
-    return out
+    package = Path(__file__).resolve().parents[1]
+    return out + [str(package / "data" / f) for f in _job(name).data]
 
 
 def code_files(name: str) -> list[str]:
