@@ -19,7 +19,6 @@ from __future__ import annotations
 import logging
 
 import numpy as np
-import pandas as pd
 
 from twostep.quantities import ITEMS as _ITEMS
 from twostep.quantities import KN_PER_TF
@@ -31,12 +30,26 @@ ELASTIC = ["A", "B", "C", "D", "E"]
 PROGRAMS = ["A", "B", "C", "D", "E", "F", "B*", "Linear"]
 
 
-def study_table(raw: pd.DataFrame) -> pd.DataFrame:
-    """Table 3 (the package's ``data/watanabe1999_table3.csv``, long format) with a numeric
-    ``wavelength_over_height`` (``1/30`` -> 30)."""
-    df = raw.copy()
-    df["wavelength_over_height"] = df["waveheight_over_wavelength"].map(lambda s: float(s.split("/")[1]))
-    return df
+def study_table(rows) -> list[dict]:
+    """Table 3 (the package's ``data/watanabe1999_table3.csv``) as rows with a numeric
+    ``wavelength_over_height`` (``1/30`` -> 30) and ``double_amplitude``.
+
+    Parameters
+    ----------
+    rows : iterable of dict
+        The file's rows (``csv.DictReader``): wavelength_over_L, waveheight_over_wavelength, item,
+        program, double_amplitude.
+    """
+    out = []
+    for r in rows:
+        out.append({
+            "wavelength_over_length": float(r["wavelength_over_L"]),
+            "wavelength_over_height": float(str(r["waveheight_over_wavelength"]).split("/")[1]),
+            "item": r["item"],
+            "program": r["program"],
+            "double_amplitude": float(r["double_amplitude"]),
+        })
+    return out
 
 
 def infer_vbm_unit(ratios: np.ndarray) -> tuple[str, float, str]:
@@ -66,70 +79,57 @@ def infer_vbm_unit(ratios: np.ndarray) -> tuple[str, float, str]:
     return unit, factor, reason
 
 
-def compare(summaries: dict[str, pd.DataFrame], cases: dict[str, dict], study: pd.DataFrame) -> tuple[pd.DataFrame, dict]:
+def compare(summaries: dict[str, dict], cases: dict[str, dict], study: list[dict]) -> tuple[dict, dict]:
     """Our summaries beside the study's Table 3.
 
     Parameters
     ----------
-    study : DataFrame
-        The study's Table 3 (:func:`study_table`).
     summaries : dict
-        case id -> summary table (``item, linear, two_step, unit``), VBM in kN m.
+        case id -> summary table (columns ``item, linear, two_step, unit``), VBM in kN m.
     cases : dict
         case id -> case parameters (``wavelength_over_length``, ``wavelength_over_height``).
+    study : list of dict
+        The study's Table 3 (:func:`study_table`).
 
     Returns
     -------
-    table : DataFrame
-        One row per case and Table 3 item that the study has: our linear and two-step values,
-        the study's programs (VBM converted to kN m), our ratio to the study's Linear value, the
-        elastic scatter (min, max of A-E) and where our two-step value falls against it.
+    table : dict
+        Column -> list, one row per case and Table 3 item that the study has: our linear and
+        two-step values, the study's programs (VBM converted to kN m), our ratio to the study's
+        Linear value, the elastic scatter (min, max of A-E) and where our two-step value falls
+        against it (the columns of the ``table3`` table).
     unit : dict
         ``unit``, ``factor`` and ``reason`` of the VBM unit inference.
     """
-    ref = study
     rows = []
     for cid, case in cases.items():
-        sel = ref[
-            np.isclose(ref.wavelength_over_L, case["wavelength_over_length"])
-            & np.isclose(ref.wavelength_over_height, case["wavelength_over_height"])
-        ]
-        if sel.empty:
-            continue
-        ours = summaries[cid].set_index("item")
+        sel = [r for r in study if np.isclose(r["wavelength_over_length"], case["wavelength_over_length"])
+               and np.isclose(r["wavelength_over_height"], case["wavelength_over_height"])]
+        ours = {str(i): (float(a), float(b), str(u)) for i, a, b, u in zip(*(summaries[cid][c] for c in ("item", "linear", "two_step", "unit")))}
         for item in ITEMS:
-            study = sel[sel["item"] == item].set_index("program")["double_amplitude"]
-            if study.empty or item not in ours.index:
+            values = {r["program"]: r["double_amplitude"] for r in sel if r["item"] == item}
+            if not values or item not in ours:
                 continue
-            rows.append(
-                {
-                    "case": cid,
-                    "wavelength_over_length": case["wavelength_over_length"],
-                    "wavelength_over_height": case["wavelength_over_height"],
-                    "item": item,
-                    "unit": ours.loc[item, "unit"],
-                    "ours_linear": float(ours.loc[item, "linear"]),
-                    "ours_two_step": float(ours.loc[item, "two_step"]),
-                    **{f"study_{p}": float(study.get(p, np.nan)) for p in PROGRAMS},
-                }
-            )
-    table = pd.DataFrame(rows)
-    if table.empty:
-        return table, {"unit": "kN m", "factor": 1.0, "reason": "no case of the study is configured"}
-    vbm = table["item"].str.startswith("VBM")
-    main = vbm & table["wavelength_over_length"].isin([1.0, 2.0])
-    unit, factor, reason = infer_vbm_unit(table.loc[main, "ours_linear"] / table.loc[main, "study_Linear"])
+            lin, two, unit = ours[item]
+            rows.append({"case": cid, "wavelength_over_length": case["wavelength_over_length"],
+                         "wavelength_over_height": case["wavelength_over_height"], "item": item, "unit": unit,
+                         "ours_linear": lin, "ours_two_step": two,
+                         **{f"study_{p}": float(values.get(p, np.nan)) for p in PROGRAMS}})
+    if not rows:
+        return {}, {"unit": "kN m", "factor": 1.0, "reason": "no case of the study is configured"}
+    vbm = np.array([r["item"].startswith("VBM") for r in rows])
+    main = vbm & np.isin([r["wavelength_over_length"] for r in rows], [1.0, 2.0])
+    col = {k: np.array([r[k] for r in rows]) for k in rows[0]}
+    unit, factor, reason = infer_vbm_unit(col["ours_linear"][main] / col["study_Linear"][main])
     log.info("VBM unit of the study: %s", reason)
     for p in PROGRAMS:
-        table.loc[vbm, f"study_{p}"] *= factor
-    study_cols = [f"study_{p}" for p in ELASTIC]
-    table["ratio_linear"] = table["ours_linear"] / table["study_Linear"]
-    table["elastic_min"] = table[study_cols].min(axis=1)
-    table["elastic_max"] = table[study_cols].max(axis=1)
-    table["two_step_vs_elastic"] = np.select(
-        [table["ours_two_step"] < table["elastic_min"], table["ours_two_step"] > table["elastic_max"]],
-        ["below", "above"],
-        default="within",
-    )
-    table["vbm_unit_of_study"] = np.where(vbm, unit, "")
-    return table, {"unit": unit, "factor": factor, "reason": reason}
+        col[f"study_{p}"] = np.where(vbm, col[f"study_{p}"] * factor, col[f"study_{p}"])
+    elastic = np.array([col[f"study_{p}"] for p in ELASTIC])
+    col["ratio_linear"] = col["ours_linear"] / col["study_Linear"]
+    col["elastic_min"] = np.nanmin(elastic, axis=0)
+    col["elastic_max"] = np.nanmax(elastic, axis=0)
+    col["two_step_vs_elastic"] = np.select(
+        [col["ours_two_step"] < col["elastic_min"], col["ours_two_step"] > col["elastic_max"]], ["below", "above"], default="within"
+    ).astype(object)
+    col["vbm_unit_of_study"] = np.where(vbm, unit, "").astype(object)
+    return col, {"unit": unit, "factor": factor, "reason": reason}
