@@ -2,8 +2,13 @@
 # The rules are made from the stage registry twostep.stages (every stage's tables, config keys
 # and code); the physics is in the Python package twostep. Nothing heavy is imported here.
 
-from twostep.config import check_config, offsets_file
-from twostep.offsets import read_offsets
+import sys
+
+from twostep.checks import check_config_files, check_workflow, run_warnings
+
+# YAML syntax errors, keys given twice and YTE templates stop here with their file line,
+# before Snakemake reads the config (its own loader names no line).
+check_config_files(["config.yaml", *workflow.configfiles])
 
 
 configfile: "config.yaml"
@@ -12,10 +17,12 @@ configfile: "config.yaml"
 report: "workflow/report/workflow.rst"
 
 
-# Stop before any job, with a message naming the key (or the hull station and line),
-# the value and what was expected.
-check_config(config, workflow.source_path("workflow/schemas/config.schema.yaml"))
-read_offsets(offsets_file(config), draught_m=config["ship"]["draught_m"])
+# Stop before any job, with a message naming the key (with its file and line) or the input
+# file and line, the value and what was expected: the config, the hull files it names and the
+# cross-checks between them (twostep.checks). Legal values outside the method give warnings.
+check_workflow(
+    workflow, config, workflow.source_path("workflow/schemas/config.schema.yaml")
+)
 
 
 include: "workflow/rules/common.smk"
@@ -31,3 +38,9 @@ rule all:
     input:
         [stage_tables(n, config, CASES, "outputs") for n in STAGES],
         [figure_paths(n, CASES) for n in PLOTS],
+
+
+# The end of a successful run repeats the warnings about values outside the method's accuracy.
+onsuccess:
+    for warning in run_warnings(config):
+        print(f"twostep WARNING (outside the method): {warning}", file=sys.stderr)

@@ -94,7 +94,7 @@ def test_tuning_loop_reruns_only_what_a_change_affects(tmp_path):
     assert _count(proc, "slamming") == 2 and _count(proc, "whipping") == 2
     assert _rules(plan(whipping={"n_elastic_modes": 4})) == AFTER_WHIPPING
     assert _rules(plan(whipping={"log_decrement": 0.06})) == AFTER_WHIPPING  # damping is whipping's
-    planned = _rules(plan(linear={"time_step_s": 0.02}))
+    planned = _rules(plan(linear={"time_step_s": 0.005}))
     assert "linear" in planned and not planned & {"hull", "hydro", "transfer_functions", "plot_linear", "modes"}
 
     write_config(tmp_path, _small_config(tmp_path))

@@ -2,14 +2,21 @@
 
 :func:`check_config` runs when the Snakefile is parsed, before any job: the JSON Schema
 (``workflow/schemas/config.schema.yaml``) checks keys, types and bounds and fills in
-defaults; the checks that a schema cannot express (draught below depth, input files that
-exist, frequency grid covering the encounter frequencies) follow. Every error names the key,
-the value and what was expected.
+defaults; the checks that a schema cannot express (finite numbers, draught below depth, input
+files that exist, a custom hull's own dimensions, frequency grid covering the encounter
+frequencies) follow. Every error names the key, the value and what was expected. The checks that
+need the input files (offsets, mass, stiffness, the time step against the hull's modes) are in
+:mod:`twostep.checks`.
+
+:func:`read_yaml` reads a config file strictly: a key given twice in one mapping and a YAML syntax
+error are reported with their file line, where a plain YAML loader keeps the last value silently.
 """
 
 from __future__ import annotations
 
+import copy
 import math
+from functools import lru_cache
 from importlib import resources
 from pathlib import Path
 
@@ -19,11 +26,15 @@ from twostep import GRAVITY_M_S2
 
 
 class ConfigError(ValueError):
-    """A configuration value that the workflow cannot run with."""
+    """A configuration value (or an input file it names) that the workflow cannot run with."""
 
 
 #: The JSON Schema of config.yaml: keys, types, bounds and the one source of every default.
 SCHEMA_PATH = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+
+#: The ``ship`` keys a hull of the user's own (``ship.offsets_csv`` set) must state in the config:
+#: the schema's defaults are the S175's.
+CUSTOM_HULL_KEYS = ("length_m", "breadth_m", "draught_m", "depth_m", "kg_m")
 
 
 def embedded_offsets() -> Path:
@@ -37,21 +48,131 @@ def offsets_file(config: dict) -> str:
     return str(embedded_offsets()) if path is None else str(path)
 
 
+# --------------------------------------------------------------------------- YAML
+class StrictLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """The safe YAML loader of the config files (no Python objects, no templating; libyaml's if installed).
+
+    :func:`read_yaml` composes the document with it, records the line of every key and refuses a
+    key given twice before constructing the values.
+    """
+
+
+def _yaml_problem(path, exc: yaml.YAMLError) -> str:
+    """A YAML error as ``file, line L, column C: problem``."""
+    mark = getattr(exc, "problem_mark", None) or getattr(exc, "context_mark", None)
+    where = f"{path}, line {mark.line + 1}, column {mark.column + 1}" if mark is not None else str(path)
+    problem = getattr(exc, "problem", None) or str(exc)
+    context, start = getattr(exc, "context", None), getattr(exc, "context_mark", None)
+    if context and start is not None and mark is not None and start.line != mark.line:
+        context = f"{context} that starts on line {start.line + 1}"
+    return f"{where}: {problem}" + (f" ({context})" if context else "") + "; expected valid YAML"
+
+
+def _walk_nodes(loader, node, path: tuple, lines: dict, problems: list, source) -> None:
+    """Record the line of every key and list item below ``node``; a key given twice is a problem."""
+    if isinstance(node, yaml.MappingNode):
+        seen: dict = {}
+        for key_node, value_node in node.value:
+            key = loader.construct_object(key_node, deep=True)
+            here = path + (key,)
+            line = key_node.start_mark.line + 1
+            name = ".".join(map(str, here))
+            if key in seen:
+                problems.append(
+                    f"{source}, line {line}: key '{name}' given twice (first on line {seen[key]}); expected each "
+                    "key once (YAML would keep the last value without a word)"
+                )
+            seen.setdefault(key, line)
+            lines.setdefault(name, line)
+            _walk_nodes(loader, value_node, here, lines, problems, source)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            here = path + (i,)
+            lines.setdefault(".".join(map(str, here)), item.start_mark.line + 1)
+            _walk_nodes(loader, item, here, lines, problems, source)
+
+
+def read_yaml(path) -> tuple[object, dict[str, int]]:
+    """Read a YAML config file strictly.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file.
+
+    Returns
+    -------
+    data : object
+        The document (None for an empty file).
+    lines : dict
+        Key path (``ship.kg_m``, ``waves.wavelength_over_length.1``) -> 1-based line of the key or
+        list item.
+
+    Raises
+    ------
+    ConfigError
+        If the file cannot be read, is not valid YAML (the message gives the line and column), holds
+        a tag the safe loader refuses (``!!python/...``), or gives a key twice in one mapping (every
+        repeated key with its line and the line of its first occurrence).
+    """
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"config file {path}: cannot be read ({exc})") from exc
+    loader = StrictLoader(text)
+    lines: dict[str, int] = {}
+    problems: list[str] = []
+    try:
+        node = loader.get_single_node()
+        if node is not None:
+            _walk_nodes(loader, node, (), lines, problems, path)
+        data = None if node is None else loader.construct_document(node)
+    except yaml.YAMLError as exc:
+        raise ConfigError(f"invalid configuration file:\n  - {_yaml_problem(path, exc)}") from None
+    finally:
+        loader.dispose()
+    if problems:
+        raise ConfigError("invalid configuration file:\n  - " + "\n  - ".join(problems))
+    return data, lines
+
+
+# --------------------------------------------------------------------------- cases
+def _number_text(value: float, min_decimals: int) -> str:
+    """``value`` with ``min_decimals`` decimals if that is exact, else its shortest exact form (repr)."""
+    text = f"{value:.{min_decimals}f}"
+    return text if float(text) == float(value) else repr(float(value))
+
+
 def case_id(wavelength_over_length: float, wavelength_over_height: float) -> str:
-    """Wave case id ``wl{lambda/L:.2f}_h{lambda/H}``, e.g. ``wl1.00_h30``."""
-    n = wavelength_over_height
-    n_txt = f"{int(n)}" if float(n).is_integer() else f"{n:g}"
-    return f"wl{wavelength_over_length:.2f}_h{n_txt}"
+    """Wave case id ``wl{lambda/L}_h{lambda/H}``, e.g. ``wl1.00_h30``.
+
+    lambda/L is written with two decimals, lambda/H as an integer, when that is exact; otherwise
+    with the digits that give the value back exactly (``wl1.004_h30``, ``wl1.00_h12.5``), so that
+    distinct values never share an id.
+    """
+    return f"wl{_number_text(wavelength_over_length, 2)}_h{_number_text(wavelength_over_height, 0)}"
 
 
 def cases(config: dict) -> dict[str, dict]:
-    """Every wave case: id -> wavelength_over_length, wavelength_over_height, wavelength_m, height_m."""
+    """Every wave case: id -> wavelength_over_length, wavelength_over_height, wavelength_m, height_m.
+
+    Raises
+    ------
+    ConfigError
+        If two cases would share an id (a value repeated in a list of the ``waves`` section).
+    """
     length = config["ship"]["length_m"]
     out = {}
     for wl in config["waves"]["wavelength_over_length"]:
         for wh in config["waves"]["wavelength_over_height"]:
             lam = wl * length
-            out[case_id(wl, wh)] = {
+            cid = case_id(wl, wh)
+            if cid in out:
+                raise ConfigError(
+                    f"'waves' = {config['waves']!r}: two wave cases with the id {cid}; expected distinct values in "
+                    "'waves.wavelength_over_length' and in 'waves.wavelength_over_height'"
+                )
+            out[cid] = {
                 "wavelength_over_length": float(wl),
                 "wavelength_over_height": float(wh),
                 "wavelength_m": lam,
@@ -65,20 +186,47 @@ def case_ids(config: dict) -> list[str]:
     return list(cases(config))
 
 
+# --------------------------------------------------------------------------- checks
 def _key(path) -> str:
     return ".".join(str(p) for p in path) or "(top level)"
 
 
-def _schema_errors(config: dict, schema: dict) -> list[str]:
+def _looks_like_a_number(value) -> bool:
+    if not isinstance(value, str):
+        return False
+    try:
+        float(value)
+    except ValueError:
+        return False
+    return True
+
+
+#: What each JSON Schema keyword expects, in words.
+_EXPECTED = {
+    "type": "a value of type {}",
+    "minimum": "a value >= {}",
+    "exclusiveMinimum": "a value > {}",
+    "maximum": "a value <= {}",
+    "exclusiveMaximum": "a value < {}",
+    "enum": "one of {}",
+    "minItems": "a list of at least {} item(s)",
+    "uniqueItems": "distinct values (each value gives its own wave cases)",
+}
+
+
+def _schema_errors(config: dict, schema: dict, skip: set) -> list[str]:
+    """The schema's errors, as messages naming key, value and expectation (paths in ``skip`` left out)."""
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(schema)
     messages = []
     for err in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.path))):
         where = _key(err.path)
+        if where in skip:
+            continue
         if err.validator == "additionalProperties":
             allowed = sorted(err.schema.get("properties", {}))
-            extra = sorted(set(err.instance) - set(allowed))
+            extra = sorted(set(err.instance) - set(allowed), key=str)
             for name in extra:
                 key = f"{where}.{name}" if err.path else name
                 messages.append(f"unknown key '{key}'; expected one of: {', '.join(allowed)}")
@@ -86,69 +234,107 @@ def _schema_errors(config: dict, schema: dict) -> list[str]:
         if err.validator == "required":
             messages.append(f"'{where}': {err.message}")
             continue
-        expected = {
-            "type": f"a value of type {err.validator_value}",
-            "minimum": f"a value >= {err.validator_value}",
-            "exclusiveMinimum": f"a value > {err.validator_value}",
-            "maximum": f"a value <= {err.validator_value}",
-            "exclusiveMaximum": f"a value < {err.validator_value}",
-            "enum": f"one of {err.validator_value}",
-            "minItems": f"a list of at least {err.validator_value} item(s)",
-        }.get(err.validator, err.message)
+        expected = _EXPECTED[err.validator].format(err.validator_value) if err.validator in _EXPECTED else err.message
         hint = ""
         if where.startswith("waves.wavelength_over_height") and err.validator == "minimum":
             hint = " (H/lambda must not exceed the breaking limit 1/7)"
+        if err.validator == "type" and _looks_like_a_number(err.instance):
+            hint = (
+                " (YAML reads a number without a decimal point or without a sign in its exponent as text: "
+                "write e.g. 2.06e+11, not 2.06e11 or 2e+11)"
+                if "e" in err.instance.lower()
+                else " (a number given as text: in a YAML file write it without quotes; snakemake --config "
+                "gives the values of a nested section={key: value} as text, use a --configfile for them)"
+            )
         messages.append(f"'{where}' = {err.instance!r}: expected {expected}{hint}")
     return messages
 
 
-def _cross_errors(config: dict) -> list[str]:
-    ship = config["ship"]
+def _non_finite(node, path=()) -> list[tuple[str, float]]:
+    """Every float in a nested config that is nan or infinite, as (key path, value)."""
+    if isinstance(node, dict):
+        return [item for k, v in node.items() for item in _non_finite(v, path + (k,))]
+    if isinstance(node, (list, tuple)):
+        return [item for i, v in enumerate(node) for item in _non_finite(v, path + (i,))]
+    if isinstance(node, float) and not math.isfinite(node):
+        return [(_key(path), node)]
+    return []
+
+
+def _custom_hull_errors(raw_ship) -> list[str]:
+    """A hull from ``ship.offsets_csv`` must state its own dimensions (checked before defaults are filled in)."""
+    if not isinstance(raw_ship, dict) or raw_ship.get("offsets_csv") is None:
+        return []
+    missing = [f"'ship.{k}'" for k in CUSTOM_HULL_KEYS if k not in raw_ship]
+    if not missing:
+        return []
+    return [
+        f"'ship.offsets_csv' = {raw_ship['offsets_csv']!r}: a hull of your own needs its own dimensions in the "
+        f"config; missing: {', '.join(missing)} (the schema's defaults are the S175's, the embedded hull's)"
+    ]
+
+
+def _integral_floats_to_int(config: dict, schema: dict) -> None:
+    """Integer keys given as integral floats (``40.0``, which the schema accepts as an integer) made ints."""
+    for section, sub in schema.get("properties", {}).items():
+        values = config.get(section)
+        if not isinstance(values, dict):
+            continue
+        for key, spec in sub.get("properties", {}).items():
+            value = values.get(key)
+            if spec.get("type") == "integer" and isinstance(value, float) and value.is_integer():
+                values[key] = int(value)
+
+
+def _file_errors(config: dict) -> list[str]:
+    """Files named in the config that do not exist."""
     msgs = []
-    if ship["draught_m"] >= ship["depth_m"]:
-        msgs.append(
-            f"'ship.draught_m' = {ship['draught_m']!r}: expected a draught below "
-            f"'ship.depth_m' = {ship['depth_m']!r}"
-        )
-    for key in ("offsets_csv",):
-        path = ship.get(key)
+    for section, key in (("ship", "offsets_csv"), ("hull", "mass_csv"), ("hull", "stiffness_csv")):
+        path = config.get(section, {}).get(key)
         if path is not None and not Path(path).is_file():
-            msgs.append(f"'ship.{key}' = {path!r}: expected an existing file (relative to the working directory)")
-    hull = config.get("hull", {})
-    for key in ("mass_csv", "stiffness_csv"):
-        path = hull.get(key)
-        if path is not None and not Path(path).is_file():
-            msgs.append(f"'hull.{key}' = {path!r}: expected an existing file (relative to the working directory)")
-    if hull and hull["stiffness_parallel_from_x_over_l"] >= hull["stiffness_parallel_to_x_over_l"]:
+            msgs.append(f"'{section}.{key}' = {path!r}: expected an existing file (relative to the working directory)")
+    return msgs
+
+
+def _order_errors(config: dict) -> list[str]:
+    """Pairs of keys whose first must lie below the second."""
+    pairs = [
+        ("ship", "draught_m", "depth_m", "a draught below"),
+        ("hull", "stiffness_parallel_from_x_over_l", "stiffness_parallel_to_x_over_l", "a value below"),
+        ("linear", "wavelength_over_length_min", "wavelength_over_length_max", "a value below"),
+        ("hydro", "omega_min_rad_s", "omega_max_rad_s", "a value below"),
+    ]
+    msgs = []
+    for section, low, high, what in pairs:
+        s = config.get(section, {})
+        if s and s[low] >= s[high]:
+            msgs.append(f"'{section}.{low}' = {s[low]!r}: expected {what} '{section}.{high}' = {s[high]!r}")
+    return msgs
+
+
+def _frequency_errors(config: dict) -> list[str]:
+    """The sectional-coefficient grid must cover the encounter frequencies of the grid and the cases."""
+    hydro, lin = config.get("hydro", {}), config.get("linear", {})
+    if not (hydro and lin) or hydro["omega_min_rad_s"] >= hydro["omega_max_rad_s"]:
+        return []
+    msgs = []
+    we_lo, we_hi = encounter_frequency_range(config)
+    if we_lo < hydro["omega_min_rad_s"]:
         msgs.append(
-            f"'hull.stiffness_parallel_from_x_over_l' = {hull['stiffness_parallel_from_x_over_l']!r}: "
-            f"expected a value below 'hull.stiffness_parallel_to_x_over_l' = "
-            f"{hull['stiffness_parallel_to_x_over_l']!r}"
+            f"'hydro.omega_min_rad_s' = {hydro['omega_min_rad_s']!r}: expected at most the lowest "
+            f"encounter frequency of the wavelength grid and cases, {we_lo:.4f} rad/s"
         )
-    lin = config.get("linear", {})
-    if lin and lin["wavelength_over_length_min"] >= lin["wavelength_over_length_max"]:
+    if we_hi > hydro["omega_max_rad_s"]:
         msgs.append(
-            f"'linear.wavelength_over_length_min' = {lin['wavelength_over_length_min']!r}: expected a "
-            f"value below 'linear.wavelength_over_length_max' = {lin['wavelength_over_length_max']!r}"
+            f"'hydro.omega_max_rad_s' = {hydro['omega_max_rad_s']!r}: expected at least the highest "
+            f"encounter frequency of the wavelength grid and cases, {we_hi:.4f} rad/s"
         )
-    hydro = config.get("hydro", {})
-    if hydro and hydro["omega_min_rad_s"] >= hydro["omega_max_rad_s"]:
-        msgs.append(
-            f"'hydro.omega_min_rad_s' = {hydro['omega_min_rad_s']!r}: expected a value below "
-            f"'hydro.omega_max_rad_s' = {hydro['omega_max_rad_s']!r}"
-        )
-    elif hydro and lin:
-        we_lo, we_hi = encounter_frequency_range(config)
-        if we_lo < hydro["omega_min_rad_s"]:
-            msgs.append(
-                f"'hydro.omega_min_rad_s' = {hydro['omega_min_rad_s']!r}: expected at most the lowest "
-                f"encounter frequency of the wavelength grid and cases, {we_lo:.4f} rad/s"
-            )
-        if we_hi > hydro["omega_max_rad_s"]:
-            msgs.append(
-                f"'hydro.omega_max_rad_s' = {hydro['omega_max_rad_s']!r}: expected at least the highest "
-                f"encounter frequency of the wavelength grid and cases, {we_hi:.4f} rad/s"
-            )
+    return msgs
+
+
+def _model_errors(config: dict) -> list[str]:
+    """Options of the slamming and whipping models that cannot run together or give no correct result."""
+    msgs = []
     slam = config.get("slamming", {})
     if slam and slam["bottom_model"] == "ochi_motter" and slam["ochi_motter_k0"] is None:
         msgs.append(
@@ -161,7 +347,19 @@ def _cross_errors(config: dict) -> list[str]:
             f"'whipping.n_elastic_modes' = {whip['n_elastic_modes']!r}: expected at most "
             f"'modes.n_elastic_modes' = {modes['n_elastic_modes']!r}, the elastic modes the modes stage computes"
         )
+    if whip and whip["rigid_modes"] is not True:
+        msgs.append(
+            f"'whipping.rigid_modes' = {whip['rigid_modes']!r}: expected true. The slam loads act on a free ship: "
+            "without its rigid heave and pitch modes (the inertia relief) the slam response is not in equilibrium, "
+            "the whipping moment does not vanish at the free ends and the two-step VBM comes out several times "
+            "too large"
+        )
     return msgs
+
+
+def _cross_errors(config: dict) -> list[str]:
+    """The checks of the filled-in config that the schema cannot express."""
+    return _order_errors(config) + _file_errors(config) + _frequency_errors(config) + _model_errors(config)
 
 
 def encounter_frequency(wavelength_m: float, speed_m_s: float) -> float:
@@ -194,14 +392,38 @@ def encounter_frequency_range(config: dict) -> tuple[float, float]:
 
 
 def load_config(path) -> dict:
-    """Read a config.yaml, validate it and fill in the schema's defaults (:func:`check_config`)."""
-    config = yaml.safe_load(Path(path).read_text()) or {}
-    return check_config(config, SCHEMA_PATH)
+    """Read a config.yaml strictly (:func:`read_yaml`), validate it and fill in the schema's defaults
+    (:func:`check_config`); messages give the line of each key."""
+    config, lines = read_yaml(path)
+    sources = {key: f"{path}, line {line}" for key, line in lines.items()}
+    return check_config({} if config is None else config, SCHEMA_PATH, sources=sources)
+
+
+@lru_cache(maxsize=4)
+def _schema_cached(path: str, mtime_ns: int) -> dict:
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml: 10 times faster than the Python parser
+    return yaml.load(Path(path).read_text(), Loader=loader)
+
+
+def load_schema(schema_path=SCHEMA_PATH) -> dict:
+    """The JSON Schema (a fresh copy; the parsed file is cached while it is unchanged)."""
+    path = Path(str(schema_path))
+    return copy.deepcopy(_schema_cached(str(path), path.stat().st_mtime_ns))
+
+
+def fill_defaults(instance: dict, schema: dict) -> dict:
+    """Fill in, in place, the schema's default of every key missing from ``instance``, section by section."""
+    for key, sub in schema.get("properties", {}).items():
+        if key not in instance and "default" in sub:
+            instance[key] = copy.deepcopy(sub["default"])
+        if isinstance(instance.get(key), dict) and "properties" in sub:
+            fill_defaults(instance[key], sub)
+    return instance
 
 
 def schema_defaults(section: str) -> dict:
     """The schema's default of every key of config section ``section``."""
-    schema = yaml.safe_load(SCHEMA_PATH.read_text())
+    schema = load_schema(SCHEMA_PATH)
     return {k: v.get("default") for k, v in schema["properties"][section]["properties"].items()}
 
 
@@ -211,15 +433,57 @@ def batches(case_ids: list[str], cases_per_batch: int) -> dict[str, list[str]]:
     return {f"batch{i // n + 1}": case_ids[i : i + n] for i in range(0, len(case_ids), n)}
 
 
-def check_config(config: dict, schema_path=SCHEMA_PATH) -> dict:
-    """Validate ``config`` in place (defaults filled in); raise :class:`ConfigError` listing every problem."""
-    schema = yaml.safe_load(Path(str(schema_path)).read_text())
-    errors = _schema_errors(config, schema)
-    if not errors:
-        from snakemake.utils import validate
+def with_source(message: str, sources) -> str:
+    """``message`` with the file and line of the key it names, from ``sources`` (key path -> ``file, line N``)."""
+    if not sources:
+        return message
+    head = message.split("'", 2)
+    if len(head) < 3:
+        return message
+    key = head[1]
+    while key and key not in sources:
+        key = key.rpartition(".")[0]
+    return f"{message} [{sources[key]}]" if key and sources[key] else message
 
-        validate(config, str(schema_path), set_default=True)
+
+def config_errors(config: dict, schema_path=SCHEMA_PATH) -> list[str]:
+    """Every problem of ``config`` (which is validated in place: defaults filled in, integral floats of
+    integer keys made ints); empty if it can run."""
+    if not isinstance(config, dict):
+        return [f"the configuration is a {type(config).__name__}; expected a mapping of sections (ship:, waves:, ...)"]
+    schema = load_schema(schema_path)
+    bad = _non_finite(config)
+    errors = [f"'{k}' = {v!r}: expected a finite number (.nan and .inf are no value of any key)" for k, v in bad]
+    errors += _custom_hull_errors(config.get("ship"))
+    errors += _schema_errors(config, schema, skip={k for k, _ in bad})
+    if not errors:
+        fill_defaults(config, schema)
+        _integral_floats_to_int(config, schema)
         errors = _cross_errors(config)
+    return errors
+
+
+def check_config(config: dict, schema_path=SCHEMA_PATH, *, sources=None) -> dict:
+    """Validate ``config`` in place (defaults filled in); raise :class:`ConfigError` listing every problem.
+
+    Parameters
+    ----------
+    config : dict
+        The configuration as read from YAML, before any default is filled in (the rule that a
+        custom hull states its own ``ship`` dimensions looks at the keys given).
+    schema_path : str or Path
+        The JSON Schema.
+    sources : mapping, optional
+        Key path -> ``file, line N``: where each key was given, appended to its messages (None:
+        the key's value was not the file's, e.g. set by ``--config``).
+
+    Returns
+    -------
+    dict
+        ``config``, its defaults filled in and integer keys given as integral floats (``40.0``)
+        made ints; a non-integral float for an integer key is refused.
+    """
+    errors = config_errors(config, schema_path)
     if errors:
-        raise ConfigError("invalid configuration:\n  - " + "\n  - ".join(errors))
+        raise ConfigError("invalid configuration:\n  - " + "\n  - ".join(with_source(e, sources) for e in errors))
     return config

@@ -1,13 +1,15 @@
 """Reading and checking the hull's input files: the offsets, and the user mass and stiffness CSVs.
 
-The Snakefile calls :func:`read_offsets` when it is parsed, before any job, so that a bad hull
-stops the workflow with a message naming the station and the file line. This module therefore
-imports neither numpy nor pandas (the standard :mod:`csv` module reads the files): a
+The Snakefile calls these readers when it is parsed (through :mod:`twostep.checks`), before any
+job, so that a bad hull stops the workflow with a message naming the station and the file line.
+The module imports neither numpy nor pandas (the standard :mod:`csv` module reads the files): a
 :class:`Station` holds tuples of floats, and :mod:`twostep.hull` turns them into arrays.
 
-Every file is a CSV with one header line; lines starting with ``#`` (and the rest of a line after
-a ``#``) are comments, blank lines are skipped. Every error lists each problem with its file line,
-column and value.
+Every file is a CSV with one header line naming exactly its columns (a column missing, unknown or
+given twice is an error); lines starting with ``#`` (and the rest of a line after a ``#``) are
+comments, blank lines are skipped. Every error lists each problem with its file line, column and
+value. :func:`offsets_against_ship` checks the offsets against the ship's dimensions in the config
+(length, breadth, baseline), before any strip is made of them.
 """
 
 from __future__ import annotations
@@ -28,6 +30,20 @@ MASS_COLUMNS = ["mass_kg_m"]
 
 #: Columns of the user stiffness CSV (``hull.stiffness_csv``) besides ``x_m``.
 STIFFNESS_COLUMNS = ["ei_nm2", "shear_area_m2"]
+
+#: How far the offsets may run aft of the AP and forward of the FP (overhangs), as a fraction of Lpp [-].
+OVERHANG_OVER_LENGTH = 0.10
+
+#: How close to the AP and the FP the offsets must reach, as a fraction of Lpp [-].
+REACH_OVER_LENGTH = 0.02
+
+#: The widest half-breadth of the offsets must lie within these fractions of half the moulded breadth:
+#: the moulded breadth is the hull's widest (2 % for rounding), and offsets narrower by more than
+#: 10 % do not describe the ship the config states [-].
+BREADTH_TOLERANCE = (0.90, 1.02)
+
+#: The lowest keel point must lie within this fraction of the draught of the baseline z = 0 [-].
+BASELINE_OVER_DRAUGHT = 0.05
 
 
 class HullError(ValueError):
@@ -64,6 +80,18 @@ class Station:
     def top_z_m(self) -> float:
         """Height of the highest point [m]."""
         return float(self.z_m[-1])
+
+
+#: Problems listed in one message at most; the rest are counted.
+MAX_LISTED = 12
+
+
+def listing(head: str, problems: list[str]) -> str:
+    """``head`` and the problems, one per line (the first :data:`MAX_LISTED`, then how many more)."""
+    shown = problems[:MAX_LISTED]
+    if len(problems) > MAX_LISTED:
+        shown.append(f"... and {len(problems) - MAX_LISTED} more of these")
+    return head + "\n  - " + "\n  - ".join(shown)
 
 
 # ------------------------------------------------------------------------------ CSV
@@ -114,6 +142,11 @@ def _read_numbers(path: Path, what: str, names: list[str], expected: str) -> tup
     missing = [c for c in names if c not in header]
     if missing:
         raise HullError(f"{what} file {path}: missing column(s) {missing}; expected {expected}")
+    twice = sorted({c for c in header if header.count(c) > 1})
+    unknown = [c for c in header if c not in names]
+    if twice or unknown:
+        found = f"column(s) {twice} given twice" if twice else f"unknown column(s) {unknown}"
+        raise HullError(f"{what} file {path}: {found} in the header line; expected exactly {expected}")
     where = {c: header.index(c) for c in names}
     problems = [
         f"line {line}: {len(fields)} fields; expected at most {len(header)}, one per column of the header"
@@ -130,7 +163,7 @@ def _read_numbers(path: Path, what: str, names: list[str], expected: str) -> tup
                 problems.append(f"line {line}: column {col} = {text!r}: expected a finite number")
             out.append(value)
     if problems:
-        raise HullError(f"{what} file {path}:\n  - " + "\n  - ".join(problems))
+        raise HullError(listing(f"{what} file {path}:", problems))
     return values, [line for line, _ in rows]
 
 
@@ -155,6 +188,12 @@ def _station(
     for yi, line in zip(y, lines):
         if yi < 0:
             problems.append(f"station {number:g}, line {line}: half_breadth_m = {yi}: expected a value >= 0")
+    for zi, line in zip(z, lines):
+        if zi < 0:
+            problems.append(
+                f"station {number:g}, line {line}: z_above_base_m = {zi}: expected a height >= 0 above the baseline"
+            )
+            break
     if len(z) < 3:
         problems.append(f"{where}: {len(z)} point(s); expected at least 3 per section")
         return None
@@ -232,12 +271,86 @@ def read_offsets(path: str | Path, *, draught_m: float) -> list[Station]:
     if len(stations) < 2 and not problems:
         problems.append(f"{len(stations)} station(s); expected at least 2")
     if problems:
-        raise HullError(f"offsets file {path}:\n  - " + "\n  - ".join(problems))
+        raise HullError(listing(f"offsets file {path}:", problems))
     return stations
 
 
+def half_breadth_at(station: Station, z_m: float) -> float:
+    """Half-breadth of ``station`` at height ``z_m`` within its offsets, linear between the points [m]
+    (the outermost one at a repeated height; 0 below the keel, the top value above the top)."""
+    z, y = station.z_m, station.half_breadth_m
+    if z_m < z[0]:
+        return 0.0
+    for i in range(len(z) - 1, 0, -1):
+        if z[i - 1] <= z_m <= z[i]:
+            if z[i] == z[i - 1]:
+                return max(y[i], y[i - 1])
+            return y[i - 1] + (y[i] - y[i - 1]) * (z_m - z[i - 1]) / (z[i] - z[i - 1])
+    return float(y[-1])
+
+
+def _extent_problems(stations: list[Station], length_m: float) -> list[str]:
+    """The offsets must run from the AP (x = 0) to the FP (x = Lpp), overhangs allowed."""
+    x0, x1 = stations[0].x_m, stations[-1].x_m
+    lo, hi = -OVERHANG_OVER_LENGTH * length_m, (1 + OVERHANG_OVER_LENGTH) * length_m
+    reach = REACH_OVER_LENGTH * length_m
+    if lo <= x0 <= reach and length_m - reach <= x1 <= hi:
+        return []
+    return [
+        f"stations {stations[0].station:g} to {stations[-1].station:g} run from x = {x0:g} to {x1:g} m "
+        f"({x1 - x0:g} m); expected them to span the perpendiculars x = 0 (AP) to 'ship.length_m' = "
+        f"{length_m:g} m (FP) within {REACH_OVER_LENGTH:.0%} of it, with overhangs of at most "
+        f"{OVERHANG_OVER_LENGTH:.0%} ({lo:g} <= first x <= {reach:g} m, {length_m - reach:g} <= last x <= {hi:g} m): "
+        "x_from_ap_m is measured from the AP, positive forward, in metres"
+    ]
+
+
+def offsets_against_ship(
+    stations: list[Station], *, length_m: float, breadth_m: float, draught_m: float
+) -> list[str]:
+    """The problems of the offsets against the ship's dimensions in the config (empty if none).
+
+    Parameters
+    ----------
+    stations : list of Station
+        The offsets (:func:`read_offsets`).
+    length_m, breadth_m, draught_m : float
+        ``ship.length_m`` (Lpp), ``ship.breadth_m`` and ``ship.draught_m`` [m].
+
+    Returns
+    -------
+    list of str
+        One message per problem: the stations do not span the perpendiculars x = 0 to Lpp
+        (within :data:`REACH_OVER_LENGTH`, overhangs up to :data:`OVERHANG_OVER_LENGTH`: offsets
+        of half or twice the length, or shifted in x); the widest half-breadth is not half the
+        moulded breadth (within :data:`BREADTH_TOLERANCE`); the lowest keel is not on the
+        baseline (within :data:`BASELINE_OVER_DRAUGHT` of the draught).
+    """
+    problems = _extent_problems(stations, length_m)
+    widest = max(stations, key=lambda s: max(s.half_breadth_m))
+    y_max = max(widest.half_breadth_m)
+    lo, hi = BREADTH_TOLERANCE
+    if not lo * breadth_m / 2 <= y_max <= hi * breadth_m / 2:
+        y_wl = max(half_breadth_at(s, draught_m) for s in stations)
+        problems.append(
+            f"the widest half-breadth is {y_max:g} m (station {widest.station:g}; {y_wl:g} m at the waterline); "
+            f"expected half of 'ship.breadth_m' = {breadth_m:g} m, {breadth_m / 2:g} m, within "
+            f"{lo * breadth_m / 2:g} to {hi * breadth_m / 2:g} m (half-breadths in metres)"
+        )
+    keel = min(stations, key=lambda s: s.keel_z_m)
+    if keel.keel_z_m > BASELINE_OVER_DRAUGHT * draught_m:
+        problems.append(
+            f"the lowest keel point is at z = {keel.keel_z_m:g} m (station {keel.station:g}); expected it on the "
+            f"baseline z = 0, from which z_above_base_m and 'ship.draught_m' = {draught_m:g} m are measured "
+            f"(within {BASELINE_OVER_DRAUGHT * draught_m:g} m)"
+        )
+    return problems
+
+
 # ------------------------------------------------------------------------------ mass and stiffness
-def read_distribution(path: str | Path, columns: list[str], *, what: str) -> dict[str, list[float]]:
+def read_distribution(
+    path: str | Path, columns: list[str], *, what: str, positive: bool = False
+) -> dict[str, list[float]]:
     """Read a user distribution along the hull: a CSV with ``x_m`` and ``columns``.
 
     Parameters
@@ -245,9 +358,11 @@ def read_distribution(path: str | Path, columns: list[str], *, what: str) -> dic
     path : str or Path
         The CSV; ``x_m`` [m] from the AP, increasing strictly from row to row.
     columns : list of str
-        The value columns, each >= 0.
+        The value columns, each >= 0 (> 0 with ``positive``).
     what : str
         What the file holds (``mass``, ``stiffness``), for the messages.
+    positive : bool
+        Whether every value must be > 0 (a stiffness), not only >= 0 (a mass).
 
     Returns
     -------
@@ -257,17 +372,23 @@ def read_distribution(path: str | Path, columns: list[str], *, what: str) -> dic
     Raises
     ------
     HullError
-        Listing every problem with its line, column and value: a missing column, a value that
-        is not a finite number, a negative value, ``x_m`` not increasing, fewer than 2 rows.
-        Whether the file covers the strips is checked by :func:`twostep.hull.distribution_on_strips`.
+        Listing every problem with its line, column and value: a column missing, unknown or given
+        twice, a value that is not a finite number, a negative (or, with ``positive``, zero) value,
+        a column that is zero everywhere, ``x_m`` not increasing, fewer than 2 rows. Whether the
+        file covers the strips is checked by :func:`twostep.hull.distribution_on_strips`.
     """
     path = Path(path)
     values, lines = _read_numbers(path, what, ["x_m", *columns], f"x_m and {list(columns)}")
     problems = []
+    bound = "> 0" if positive else ">= 0"
     for col in columns:
         problems += [
-            f"line {line}: column {col} = {v!r}: expected a value >= 0" for line, v in zip(lines, values[col]) if v < 0
+            f"line {line}: column {col} = {v!r}: expected a value {bound}"
+            for line, v in zip(lines, values[col])
+            if v < 0 or (positive and v == 0)
         ]
+        if values[col] and not positive and all(v == 0 for v in values[col]):
+            problems.append(f"column {col} is 0 on every line; expected a distribution with some value > 0")
     x = values["x_m"]
     problems += [
         f"line {lines[i]}: x_m = {x[i]!r} after x_m = {x[i - 1]!r} on line {lines[i - 1]}; "
@@ -278,7 +399,7 @@ def read_distribution(path: str | Path, columns: list[str], *, what: str) -> dic
     if len(x) < 2:
         problems.append(f"{len(x)} data row(s); expected at least 2")
     if problems:
-        raise HullError(f"{what} file {path}:\n  - " + "\n  - ".join(problems))
+        raise HullError(listing(f"{what} file {path}:", problems))
     return values
 
 
@@ -289,5 +410,5 @@ def read_mass_csv(path: str | Path) -> dict[str, list[float]]:
 
 def read_stiffness_csv(path: str | Path) -> dict[str, list[float]]:
     """The user stiffness distribution (``hull.stiffness_csv``): ``x_m`` [m], ``ei_nm2`` [N m^2] and
-    ``shear_area_m2`` [m^2], see :func:`read_distribution`."""
-    return read_distribution(path, STIFFNESS_COLUMNS, what="stiffness")
+    ``shear_area_m2`` [m^2], each > 0, see :func:`read_distribution`."""
+    return read_distribution(path, STIFFNESS_COLUMNS, what="stiffness", positive=True)

@@ -37,15 +37,17 @@ properties:
       wavelength_over_length:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: number, exclusiveMinimum: 0, maximum: 10}
         default: [0.5, 1.0, 2.0]
-        description: "Wavelengths of the regular-wave cases over Lpp [-]"
+        description: "Wavelengths of the regular-wave cases over Lpp, distinct; a case id gives lambda/L with two decimals (wl1.00) or, where that is not exact, every digit of it (wl1.004) [-]"
       wavelength_over_height:
         type: array
         minItems: 1
+        uniqueItems: true
         items: {type: number, minimum: 7}
         default: [30, 20, 10]
-        description: "Wavelength over wave height lambda/H of the cases; 7 is the breaking limit H/lambda = 1/7 [-]"
+        description: "Wavelength over wave height lambda/H of the cases, distinct; 7 is the breaking limit H/lambda = 1/7 [-]"
   hull:
     type: object
     additionalProperties: false
@@ -91,7 +93,7 @@ properties:
       wavelength_over_length_min: {type: number, exclusiveMinimum: 0, default: 0.3, description: "Shortest wavelength of the transfer-function grid over Lpp [-]"}
       wavelength_over_length_max: {type: number, exclusiveMinimum: 0, default: 3.0, description: "Longest wavelength of the transfer-function grid over Lpp [-]"}
       n_wavelengths: {type: integer, minimum: 60, maximum: 2000, default: 60, description: "Wavelengths in the transfer-function grid, besides the case wavelengths [-]"}
-      time_step_s: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.01, description: "Time step of the regular-wave time histories [s]"}
+      time_step_s: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.01, description: "Time step of the regular-wave time histories, of the slam loads and of the whipping response; at most a tenth of the wet period of the highest elastic mode whipping uses (checked before the run against the modes estimated from the hull: 0.016 s for the S175's 6-node mode at 6.2 Hz) [s]"}
       n_periods: {type: integer, minimum: 10, maximum: 1000, default: 10, description: "Encounter periods covered by the time histories [-]"}
   modes:
     type: object
@@ -124,7 +126,7 @@ properties:
       log_decrement: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.051, description: "Logarithmic decrement of every elastic mode, the study's value [-]"}
       n_elastic_modes: {type: integer, minimum: 1, maximum: 20, default: 5, description: "Elastic modes in the modal superposition (at most modes.n_elastic_modes); 5 puts the VBM within 2 % of 7 [-]"}
       initial_state: {enum: [periodic, rest], default: periodic, description: "periodic: the steady state under slams repeating every encounter period, which a long run settles to; rest: every mode at rest at t = 0"}
-      rigid_modes: {type: boolean, default: true, description: "Include the rigid heave and pitch modes: the inertia relief of the slam force"}
+      rigid_modes: {type: boolean, default: true, description: "Include the rigid heave and pitch modes, the inertia relief of the slam force; must be true (false is refused before the run): a free ship's slam response without its rigid modes is not in equilibrium, its whipping moment does not vanish at the free ends"}
   output:
     type: object
     additionalProperties: false
