@@ -76,3 +76,4 @@ output:
 
 jobs:
   cases_per_batch: 5             # wave cases per job of a per-case stage: two jobs for -j2
+  figures_per_batch: 10          # wave cases per figure job (matplotlib starts slowly): one job

@@ -12,5 +12,5 @@ def test_readme_reference_tables_are_up_to_date():
 def test_ci_runs_the_readme_test_command():
     readme = (REPO / "README.md").read_text()
     ci = (REPO / ".ci" / "run").read_text()
-    command = "python3 -m venv .venv && .venv/bin/pip install -e . && .venv/bin/pytest"
+    command = "python3 -m venv .venv && .venv/bin/pip install -e '.[test]' && .venv/bin/pytest"
     assert command in readme and command in ci

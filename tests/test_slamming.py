@@ -284,7 +284,10 @@ def test_time_above_deck_and_no_force_above_the_deck():
     expected = 2 * math.acos((DEPTH - T) / R) / OMEGA_E
     np.testing.assert_allclose(full["time_above_deck_s"], expected, atol=0.002)
     d = T - rm["relative_motion_m"].to_numpy()
-    assert (loads["f_momentum_kn_m"].to_numpy()[d > DEPTH + 1e-6] == 0).all()
+    # the table lists the loaded samples only: none of them has the water above the deck
+    d_loaded = np.interp(loads["t_s"].to_numpy(), rm["t_s"].to_numpy(), d)
+    assert len(loads) and not (d_loaded > DEPTH + 1e-6).any()
+    assert (d > DEPTH + 1e-6).any()
 
 
 def test_small_wave_gives_no_bottom_slam():
@@ -378,9 +381,20 @@ def test_stage_writes_the_documented_tables(synthetic_stage):
     ld = io.read_table(paths.output("slam_loads", "synthetic"), "slam_loads")
     assert paths.output("slam_loads", "synthetic").name.endswith(".csv.gz")
     events, loads = tables(rm, sections, impact, contours)
-    assert ld.n_rows == rm["t_s"].nunique() * 6 and set(ld["strip"]) == set(range(1, 7))
-    np.testing.assert_allclose(ld["f_momentum_kn_m"], loads["f_momentum_kn_m"], rtol=1e-9, atol=1e-9 * loads["f_momentum_kn_m"].max())
-    np.testing.assert_allclose(ld["f_bottom_kn_m"], loads["f_bottom_kn_m"], rtol=1e-9, atol=1e-9 * loads["f_bottom_kn_m"].max())
+    # the loaded samples only, every one with a force; the same forces on the (time, strip) grid
+    assert set(ld["strip"]) == set(range(1, 7)) and ld.n_rows < rm["t_s"].nunique() * 6
+    assert ((ld["f_momentum_kn_m"] != 0) | (ld["f_bottom_kn_m"] != 0)).all()
+    t = np.sort(rm["t_s"].unique())
+    dt = t[1] - t[0]
+
+    def grid(tab, column):
+        g = np.zeros((t.size, 7))
+        g[np.rint((np.asarray(tab["t_s"]) - t[0]) / dt).astype(int), np.asarray(tab["strip"])] = np.asarray(tab[column])
+        return g
+
+    for column in ("f_momentum_kn_m", "f_bottom_kn_m"):
+        ref = grid(loads, column)
+        np.testing.assert_allclose(grid(ld, column), ref, rtol=1e-9, atol=1e-9 * max(ref.max(), 1.0))
     assert ev.n_rows == len(events) and (ev["event"] == np.arange(ev.n_rows)).all()
     assert (ev["kind"] == events["kind"].to_numpy()).all() and (ev["strip"] == events["strip"].to_numpy()).all()
     np.testing.assert_allclose(ev["impulse_kn_s_m"], events["impulse_kn_s_m"], rtol=1e-8)

@@ -466,9 +466,10 @@ _table(
 _table(
     "slam_loads",
     "results/cases/{case}/slam_loads.csv.gz",
-    "Impact force per unit length on every forebody strip on the time axis of linear.csv "
-    "(long format), upward positive, zero while the section leaves the water. The two columns add "
-    "up to the total impact load: during the bottom phase of a bottom slam the bottom model "
+    "Impact force per unit length on the forebody strips on the time axis of linear.csv "
+    "(long format, by time then strip), upward positive: one row for every strip and sample with a "
+    "force, none where the strip carries no force (leaving the water, or dry). The two columns "
+    "add up to the total impact load: during the bottom phase of a bottom slam the bottom model "
     "replaces the momentum force.",
     {
         "t_s": "Time [s], as in linear.csv",

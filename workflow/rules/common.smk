@@ -19,6 +19,7 @@ PYTHON = shlex.quote(sys.executable)
 CASES = case_ids(config)
 CASE_PARAMS = cases(config)
 BATCHES = batches(CASES, config["jobs"]["cases_per_batch"])
+FIGURE_BATCHES = batches(CASES, config["jobs"]["figures_per_batch"])
 
 
 def cases_json(ids):
@@ -101,8 +102,20 @@ REPORT = {
 ONCE = [(n, n, CASES, False) for n, s in STAGES.items() if not s.per_case]
 ONCE += [(n, n, CASES, False) for n, p in PLOTS.items() if not p.per_case]
 BATCHED = [
-    (f"{n}_{b}", n, ids, n in STAGES)
-    for n, job in [*STAGES.items(), *PLOTS.items()]
+    (f"{n}_{b}", n, ids, True)
+    for n, job in STAGES.items()
     if job.per_case
     for b, ids in BATCHES.items()
 ]
+BATCHED += [
+    (f"{n}_{b}", n, ids, False)
+    for n, job in PLOTS.items()
+    if job.per_case
+    for b, ids in FIGURE_BATCHES.items()
+]
+
+
+def priority(name):
+    """Scheduling priority: the stages first (the chain to the benchmark is the run's critical
+    path), then the benchmark figures (which wait for the benchmark), then the per-case figures."""
+    return 2 if name in STAGES else 1 if name == "plot_benchmark" else 0

@@ -17,6 +17,7 @@ for _rule, _name, _ids, _case_logs in ONCE + BATCHED:
             **job_logs(_rule, _name, _ids, _case_logs),
         benchmark:
             f"logs/benchmark/{_rule}.tsv"
+        priority: priority(_name)
         params:
             module=module_of(_name),
             config=params_json(config, _name),

@@ -138,4 +138,5 @@ properties:
     additionalProperties: false
     default: {}
     properties:
+      figures_per_batch: {type: integer, minimum: 1, maximum: 10000, default: 10, description: "Wave cases whose figures (slamming, time history) one figure job draws: a figure job starts matplotlib (about 0.7 s, twice a stage job's start-up), so figures are batched twice as coarsely as the stages; the nine default cases make one job of each kind [-]"}
       cases_per_batch: {type: integer, minimum: 1, maximum: 10000, default: 5, description: "Wave cases a per-case stage runs in one job: a job's start-up (about 0.5 s) is paid once per batch, every case keeps its own files; 5 splits the nine default cases into two jobs for -j2, and a cluster sweep wants larger batches [-]"}

@@ -30,8 +30,8 @@ __all__ = ["new_figure", "save", "last_periods", "STEADY_PERIODS", "PNG_COMPRESS
 #: Encounter periods of the steady cycle shown in the time-history and slamming figures [-].
 STEADY_PERIODS = 2
 
-#: zlib level of the PNG files: the default 6 takes twice the time for 10 % fewer bytes.
-PNG_COMPRESS_LEVEL = 3
+#: zlib level of the PNG files: the default 6 takes three times as long for about 15 % fewer bytes.
+PNG_COMPRESS_LEVEL = 1
 
 #: FreeType hinting of the text while a figure is drawn. matplotlib 3.11 renders text glyph by
 #: glyph, and text is most of the drawing time of these figures; unhinted glyphs render in about

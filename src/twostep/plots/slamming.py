@@ -47,16 +47,18 @@ def bow_relative_motion(response, case) -> tuple[int, float, np.ndarray, np.ndar
     return int(rm["strip"][i]), float(rm["x_m"][i]), t, r
 
 
-def load_grid(loads, t_from_s: float = -np.inf) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Times [s], positions [m] and the total force (bottom + momentum) [kN/m] on the (x, t) grid
-    of the load table, from ``t_from_s`` [s] on (NaN where the table has no row)."""
-    rows = loads["t_s"] >= t_from_s
-    total = loads["f_bottom_kn_m"][rows] + loads["f_momentum_kn_m"][rows]
-    xs, ix = np.unique(loads["x_m"][rows], return_inverse=True)
-    ts, it = np.unique(loads["t_s"][rows], return_inverse=True)
-    grid = np.full((xs.size, ts.size), np.nan)
-    grid[ix.ravel(), it.ravel()] = total
-    return ts, xs, grid
+def load_grid(loads, t_s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Times [s], positions [m] and the total force (bottom + momentum) [kN/m] on the grid of the
+    equally spaced times ``t_s`` (part of the case's time axis) and the strips of the load table;
+    0 where the table has no row (it lists the loaded samples only)."""
+    t_s = np.asarray(t_s, float)
+    dt = t_s[1] - t_s[0] if t_s.size > 1 else 1.0
+    xs, ix = np.unique(loads["x_m"], return_inverse=True)
+    it = np.rint((loads["t_s"] - t_s[0]) / dt).astype(int)
+    rows = (it >= 0) & (it < t_s.size)
+    grid = np.zeros((xs.size, t_s.size))
+    grid[ix.ravel()[rows], it[rows]] = loads["f_bottom_kn_m"][rows] + loads["f_momentum_kn_m"][rows]
+    return t_s, xs, grid
 
 
 def colour_limit(force, percentile: float = FORCE_PERCENTILE) -> float:
@@ -81,9 +83,9 @@ def slam_marks(events, strip: int, t_from_s: float, t_to_s: float) -> tuple[dict
     return mine, np.unique(t[shown & (kind == "bottom")])
 
 
-def _show_force(image, colorbar, loads, t_from_s: float) -> None:
-    """The force from ``t_from_s`` [s] on as ``image`` (limits of its axes too), the colour scale to the percentile."""
-    t, xs, grid = load_grid(loads, t_from_s)
+def _show_force(image, colorbar, loads, t_s) -> None:
+    """The force at the times ``t_s`` [s] as ``image`` (limits of its axes too), the colour scale to the percentile."""
+    t, xs, grid = load_grid(loads, t_s)
     # equally spaced in t and x: an image is the heat map, and far cheaper to draw than a mesh
     dt = t[1] - t[0] if t.size > 1 else 1.0
     dx = xs[1] - xs[0] if xs.size > 1 else 1.0
@@ -162,7 +164,7 @@ class SlammingFigure:
             text.set_text(label)
         self.ax_r.relim()
         self.ax_r.autoscale_view()
-        _show_force(self.image, self.colorbar, loads, t_r[0])
+        _show_force(self.image, self.colorbar, loads, t_r)
         self.ax_r.set_xlim(t_r[0], t_r[-1])
         kind = events["kind"]
         self.title.set_text(f"{title}: {int((kind == 'bottom').sum())} bottom and {int((kind == 'momentum').sum())} "

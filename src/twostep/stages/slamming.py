@@ -159,15 +159,18 @@ def event_columns(events: list[dict]) -> dict[str, np.ndarray]:
 
 
 def load_columns(t_s, sections: list[StripSection], f_bottom_n_m, f_momentum_n_m) -> dict[str, np.ndarray]:
-    """The forces (n, nt) [N/m] as the ``slam_loads`` columns, by time, then strip, in kN/m."""
+    """The forces (n, nt) [N/m] as the ``slam_loads`` columns, by time, then strip, in kN/m: the
+    samples where a strip carries a force (every other strip and sample carries none)."""
     n, nt = len(sections), len(t_s)
-    return {
+    cols = {
         "t_s": np.repeat(np.asarray(t_s, float), n),
         "strip": np.tile(np.array([s.strip for s in sections], int), nt),
         "x_m": np.tile(np.array([s.x_m for s in sections], float), nt),
         "f_bottom_kn_m": (f_bottom_n_m / 1e3).T.ravel(),
         "f_momentum_kn_m": (f_momentum_n_m / 1e3).T.ravel(),
     }
+    loaded = (cols["f_bottom_kn_m"] != 0.0) | (cols["f_momentum_kn_m"] != 0.0)
+    return {c: v[loaded] for c, v in cols.items()}
 
 
 def slam_tables(t_s, strip_ids, x_m, r, v, strips: Strips, impact, contours, *, length_m, water_density_kg_m3, **options):
