@@ -117,5 +117,6 @@ BATCHED += [
 
 def priority(name):
     """Scheduling priority: the stages first (the chain to the benchmark is the run's critical
-    path), then the benchmark figures (which wait for the benchmark), then the per-case figures."""
+    path), then the benchmark figures (which wait for the benchmark), then the per-case figures.
+    """
     return 2 if name in STAGES else 1 if name == "plot_benchmark" else 0
