@@ -397,18 +397,18 @@ def _pulse(t, d, v, f, active, p, q, force, levels):
     evaluated there: the impulse is second-order accurate in the time step even where the
     force jumps (the end of a bottom phase, the deck, a flat keel).
     """
-    ts, fs = list(t[p : q + 1]), list(f[p : q + 1])
+    head_t, head_f, tail_t, tail_f = [], [], [], []
     if p > 0 and not active[p - 1]:
         b = _boundary(t, d, v, p - 1, p, levels)
         if b is not None:
-            ts.insert(0, b[0])
-            fs.insert(0, float(force(np.array(b[1]), np.array(b[2]))))
+            head_t, head_f = [b[0]], [float(force(np.array(b[1]), np.array(b[2])))]
     if q < len(t) - 1 and not active[q + 1]:
         b = _boundary(t, d, v, q + 1, q, levels)
         if b is not None:
-            ts.append(b[0])
-            fs.append(float(force(np.array(b[1]), np.array(b[2]))))
-    ts, fs = np.array(ts), np.array(fs)
+            tail_t, tail_f = [b[0]], [float(force(np.array(b[1]), np.array(b[2])))]
+    # one array each (the same values in the same order as the samples, closed at both ends)
+    ts = np.concatenate([head_t, t[p : q + 1], tail_t])
+    fs = np.concatenate([head_f, f[p : q + 1], tail_f])
     return float(np.trapezoid(fs, ts)), float(fs.max()), float(ts[0]), float(ts[-1])
 
 
