@@ -116,7 +116,8 @@ BATCHED += [
 
 
 def priority(name):
-    """Scheduling priority: the stages first (the chain to the benchmark is the run's critical
-    path), then the benchmark figures (which wait for the benchmark), then the per-case figures.
+    """Scheduling priority. The chain of stages to the benchmark is the run's critical path, and
+    the slamming figures need only the slamming stage: they run first, beside the whipping and
+    superposition batches; then the other stages, the benchmark figures, the time histories.
     """
-    return 2 if name in STAGES else 1 if name == "plot_benchmark" else 0
+    return {"plot_slamming": 3, "plot_benchmark": 1, "plot_cases": 0}.get(name, 2)
