@@ -5,7 +5,7 @@ Reads the case (``case.csv``) and the complex amplitudes of its linear response
 added mass of the hydro stage; rebuilds the relative motion r and relative velocity Dr/Dt of every
 forebody strip (x >= ``slamming.forebody_from_x_over_l`` L) with
 :func:`twostep.response.harmonic_history`, the linear stage's own arithmetic, so that the histories
-are those of ``relative_motion.csv`` to the last bit; runs :func:`twostep.slamming.slam_strips`;
+are those of ``relative_motion.csv.gz`` (written with ``output.strip_histories``) to the last bit; runs :func:`twostep.slamming.slam_strips`;
 writes ``slam_events`` and ``slam_loads``. No pandas: the stage runs once per case, and pandas'
 import costs more than the physics.
 
