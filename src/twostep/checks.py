@@ -157,18 +157,7 @@ def hull_model(config: dict):
     )
     if problems:
         raise HullError(f"offsets file {path} ('ship.offsets_csv'):\n  - " + "\n  - ".join(problems))
-    dims = dict(draught_m=ship["draught_m"], depth_m=ship["depth_m"], breadth_m=ship["breadth_m"])
-    strips, contours = hull.build_strips(stations, n_strips=p["n_strips"], flare_extension=p["flare_extension"], **dims)
-    hs = hull.hydrostatics(
-        strips,
-        contours,
-        length_m=ship["length_m"],
-        breadth_m=ship["breadth_m"],
-        draught_m=ship["draught_m"],
-        kg_m=ship["kg_m"],
-        water_density_kg_m3=ship["water_density_kg_m3"],
-        midship_section=hull.section_at(stations, ship["length_m"] / 2, flare_extension=p["flare_extension"], **dims),
-    )
+    strips, _, hs = hull.strip_model(stations, ship, n_strips=p["n_strips"], flare_extension=p["flare_extension"])
     return stations, strips, hs
 
 

@@ -382,6 +382,31 @@ def section_at(
 
 
 # ------------------------------------------------------------------------------ mass
+def strip_model(stations: list[Station], ship: Mapping, *, n_strips: int, flare_extension: str):
+    """The strips, contours and hydrostatics of a hull from its stations and the ``ship`` config section.
+
+    Returns
+    -------
+    strips : Strips
+    contours : SectionContours
+    hydrostatics : dict
+        :func:`hydrostatics` of the strip model at the design draught.
+    """
+    dims = dict(draught_m=ship["draught_m"], depth_m=ship["depth_m"], breadth_m=ship["breadth_m"])
+    strips, contours = build_strips(stations, n_strips=n_strips, flare_extension=flare_extension, **dims)
+    hs = hydrostatics(
+        strips,
+        contours,
+        length_m=ship["length_m"],
+        breadth_m=ship["breadth_m"],
+        draught_m=ship["draught_m"],
+        kg_m=ship["kg_m"],
+        water_density_kg_m3=ship["water_density_kg_m3"],
+        midship_section=section_at(stations, ship["length_m"] / 2, flare_extension=flare_extension, **dims),
+    )
+    return strips, contours, hs
+
+
 def trapezoidal_mass_basis(x_m: np.ndarray, length_m: float) -> np.ndarray:
     """Basis functions of the study's weight distribution, shape (3, n).
 

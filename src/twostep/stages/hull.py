@@ -101,21 +101,10 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
     offsets = offsets_file({"ship": ship})
     stations = read_offsets(offsets, draught_m=ship["draught_m"])
     log.info("offsets %s: %d stations from x = %.3f to %.3f m", offsets, len(stations), stations[0].x_m, stations[-1].x_m)
-    dims = dict(draught_m=ship["draught_m"], depth_m=ship["depth_m"], breadth_m=ship["breadth_m"])
-    strips, contours = hull.build_strips(stations, n_strips=p["n_strips"], flare_extension=p["flare_extension"], **dims)
+    strips, contours, hs = hull.strip_model(stations, ship, n_strips=p["n_strips"], flare_extension=p["flare_extension"])
     log.info(
         "%d strips of %.3f m; sections extended to the deck at %.2f m by rule %r",
         p["n_strips"], strips.width_m[0], ship["depth_m"], p["flare_extension"],
-    )
-    hs = hull.hydrostatics(
-        strips,
-        contours,
-        length_m=ship["length_m"],
-        breadth_m=ship["breadth_m"],
-        draught_m=ship["draught_m"],
-        kg_m=ship["kg_m"],
-        water_density_kg_m3=ship["water_density_kg_m3"],
-        midship_section=hull.section_at(stations, ship["length_m"] / 2, flare_extension=p["flare_extension"], **dims),
     )
     for q, (v, u) in hs.items():
         log.info("hydrostatics: %s = %.6g %s", q, v, u)
