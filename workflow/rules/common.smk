@@ -24,7 +24,8 @@ FIGURE_BATCHES = batches(CASES, config["jobs"]["figures_per_batch"])
 
 def cases_json(ids):
     """The case parameters of the case ids ``ids`` as JSON, for a job's --cases-json."""
-    return json.dumps({c: CASE_PARAMS[c] for c in ids}, sort_keys=True)
+    # in config order (the order of the tables and figures), each case's keys sorted
+    return json.dumps({c: dict(sorted(CASE_PARAMS[c].items())) for c in ids})
 
 
 def job_inputs(name, ids):
