@@ -11,7 +11,7 @@ from PIL import Image
 
 from twostep import io
 from twostep.plots import last_periods
-from twostep.stages import PLOTS, Paths, figure_paths, run_stage
+from twostep.stages import PLOTS, Paths, case_scalars, figure_paths, run_stage
 
 L = 175.0
 PERIOD = 6.0  # encounter period of the synthetic cases [s]
@@ -238,8 +238,7 @@ def test_slamming_axes_line_up_and_reuse_changes_nothing(root, tmp_path):
     paths = Paths(root)
 
     def args(cid):
-        case = io.read_table(paths.input("case", cid), "case")
-        bow = bow_relative_motion(io.read_table(paths.input("response", cid), "response"), case)
+        bow = bow_relative_motion(io.read_table(paths.input("response", cid), "response"), case_scalars(paths, cid))
         return (bow, 9.5, 15.0, io.read_table(paths.input("slam_events", cid), "slam_events"),
                 io.read_table(paths.input("slam_loads", cid), "slam_loads"), PERIOD)
 

@@ -18,7 +18,7 @@ from scipy import integrate, optimize
 
 from twostep import GRAVITY_M_S2, io, slamming
 from twostep.response import harmonic_history, time_axis
-from twostep.stages import Paths, run_stage
+from twostep.stages import Paths, case_values, run_stage
 from twostep.stages import slamming as stage
 from twostep.strips import Strips
 
@@ -446,7 +446,7 @@ def test_s175_small_wave_no_bottom_slam(s175_small_wave):
     r rebuilt from response.csv), so there is no bottom slam."""
     paths, case_id = s175_small_wave
     response = io.read_table(paths.output("response", case_id), "response")
-    wave = stage.case_values(io.read_table(paths.output("case", case_id), "case"))
+    wave = case_values(io.read_table(paths.output("case", case_id), "case"))
     rm = response.where(response["quantity"] == "relative_motion")
     t = time_axis(int(wave["n_samples"]), wave["time_step_s"])
     r = harmonic_history(rm["real"] + 1j * rm["imag"], wave["wave_amplitude_m"], wave["encounter_omega_rad_s"],

@@ -24,7 +24,7 @@ from matplotlib.ticker import MaxNLocator
 from twostep import io
 from twostep.plots import STEADY_PERIODS, last_periods, new_figure, save
 from twostep.response import harmonic_history, time_axis
-from twostep.stages import PLOTS, Paths, main
+from twostep.stages import PLOTS, Paths, case_scalars, main
 
 #: Percentile of the positive impact force at the top of the colour scale [%]: the bottom-slam
 #: peaks, a few samples wide and several times the momentum loads, would otherwise leave every
@@ -32,13 +32,12 @@ from twostep.stages import PLOTS, Paths, main
 FORCE_PERCENTILE = 99.0
 
 
-def bow_relative_motion(response, case) -> tuple[int, float, np.ndarray, np.ndarray]:
+def bow_relative_motion(response, wave: dict) -> tuple[int, float, np.ndarray, np.ndarray]:
     """Strip number, x [m], times [s] and relative motion [m] of the most forward strip of ``response``.
 
-    ``response`` and ``case`` are the ``response`` and ``case`` tables of the case (columns); the
-    times are the case's whole time axis.
+    ``response`` is the case's ``response`` table (columns), ``wave`` its ``case.csv`` as
+    :func:`twostep.stages.case_scalars` gives it; the times are the case's whole time axis.
     """
-    wave = {str(q): float(v) for q, v in zip(case["quantity"], case["value"])}
     rm = response.where(response["quantity"] == "relative_motion")
     i = int(np.argmax(rm["x_m"]))
     t = time_axis(int(wave["n_samples"]), wave["time_step_s"])
@@ -179,8 +178,8 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
     (template,) = PLOTS["plot_slamming"].figures
     figure = SlammingFigure()
     for case_id in cases:
-        case = io.read_table(paths.input("case", case_id), "case")
-        period_s = float(case["value"][case["quantity"] == "encounter_period_s"][0])
+        case = case_scalars(paths, case_id)
+        period_s = case["encounter_period_s"]
         bow = bow_relative_motion(io.read_table(paths.input("response", case_id), "response"), case)
         draught = float(sections["draught_m"][sections["strip"] == bow[0]][0])
         deck = float(impact["draught_m"][impact["strip"] == bow[0]].max())

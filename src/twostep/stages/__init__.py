@@ -371,12 +371,16 @@ def stage_tables(name: str, config: Mapping, cases, which: str) -> list[str]:
     return out
 
 
+def case_values(case: Mapping) -> dict[str, float]:
+    """The ``case`` table (quantity, value, unit columns) as quantity -> value."""
+    return {str(q): float(v) for q, v in zip(case["quantity"], case["value"])}
+
+
 def case_scalars(paths: Paths, case_id: str) -> dict[str, float]:
     """The ``case.csv`` of a case (written by the linear stage) as quantity -> value."""
     from twostep import io
 
-    tab = io.read_table(paths.input("case", case_id), "case")
-    return {str(q): float(v) for q, v in zip(tab["quantity"], tab["value"])}
+    return case_values(io.read_table(paths.input("case", case_id), "case"))
 
 
 # --------------------------------------------------------------------------- running

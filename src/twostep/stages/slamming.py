@@ -22,18 +22,13 @@ import numpy as np
 from twostep import io, slamming
 from twostep.response import harmonic_history, time_axis
 from twostep.slamming import SlammingError, StripSection
-from twostep.stages import Paths, main
+from twostep.stages import Paths, case_scalars, main
 from twostep.strips import Strips
 
 log = logging.getLogger(__name__)
 
 
 # --------------------------------------------------------------------------- inputs
-def case_values(case: Mapping[str, np.ndarray]) -> dict[str, float]:
-    """The ``case`` table (quantity, value, unit) as quantity -> value."""
-    return {str(q): float(v) for q, v in zip(case["quantity"], case["value"])}
-
-
 def forebody_mask(x_m, *, length_m: float, forebody_from_x_over_l: float) -> np.ndarray:
     """Which of the strips at ``x_m`` [m] are examined: x >= forebody_from_x_over_l L (bool mask).
 
@@ -62,7 +57,7 @@ def forebody_histories(response: io.Columns, case: Mapping[str, float], *, lengt
     response : Columns
         The ``response`` table of the case (rows ``relative_motion`` and ``relative_velocity``).
     case : mapping
-        :func:`case_values` of the ``case`` table.
+        :func:`twostep.stages.case_scalars` of the case.
     length_m : float
         Lpp [m].
     forebody_from_x_over_l : float
@@ -242,7 +237,7 @@ def run_case(params: Mapping, paths: Paths, case_id: str, case: Mapping) -> None
     options = dict(params["slamming"])
     length_m, rho = float(params["ship"]["length_m"]), float(params["ship"]["water_density_kg_m3"])
     slamming.check_options(options["bottom_model"], options["ochi_motter_k0"])
-    wave = case_values(io.read_table(paths.input("case", case_id), "case"))
+    wave = case_scalars(paths, case_id)
     t, ids, x, r, v = forebody_histories(
         io.read_table(paths.input("response", case_id), "response"), wave,
         length_m=length_m, forebody_from_x_over_l=options["forebody_from_x_over_l"],
