@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from twostep import beam, io
+from twostep import beam, io, timoshenko
 from twostep.config import schema_defaults
 from twostep.stages import Paths, run_stage
 from twostep.whipping import damping_ratio
@@ -107,7 +107,7 @@ def test_element_stiffness_is_strain_energy_of_shape_functions(phi):
     kga = 12.0 * ei / (phi * l**2) if phi > 0 else np.inf
     t, wg = np.polynomial.legendre.leggauss(6)
     xi = 0.5 * (t + 1.0)
-    _, dnw, npsi, dnpsi = beam.shape_functions(xi, l, phi)
+    _, dnw, npsi, dnpsi = timoshenko.shape_functions(xi, l, phi)
     k_int = 0.5 * l * np.einsum("q,qa,qb->ab", wg, dnpsi, dnpsi) * ei
     if phi > 0:
         gam = dnw - npsi
@@ -115,7 +115,7 @@ def test_element_stiffness_is_strain_energy_of_shape_functions(phi):
         assert np.allclose(gam, gam[0], rtol=1e-12, atol=1e-14)
         d2psi = np.gradient(dnpsi, xi * l, axis=0)
         assert np.allclose(ei * d2psi + kga * gam, 0.0, atol=1e-9 * ei / l**2)
-    k_closed = beam.element_stiffness([l], [ei], [kga])[0]
+    k_closed = timoshenko.element_stiffness([l], [ei], [kga])[0]
     assert np.allclose(k_int, k_closed, rtol=1e-12, atol=1e-12 * np.abs(k_closed).max())
 
 
@@ -124,8 +124,8 @@ def test_integrated_mass_equals_friedman_kosmatka_closed_form(phi):
     """Strip-wise integration of the consistent mass of a uniform element reproduces the closed
     form of Friedman & Kosmatka (1993), whose phi = 0 limit is the classical m l/420 matrix."""
     l = 2.0
-    got = beam.element_mass(np.array([0.0, l]), [phi], np.array([0.0, 0.7, l]), [3.0, 3.0], [0.7, 0.7])[0]
-    want = beam.uniform_element_mass(l, phi, 3.0, 0.7)
+    got = timoshenko.element_mass(np.array([0.0, l]), [phi], np.array([0.0, 0.7, l]), [3.0, 3.0], [0.7, 0.7])[0]
+    want = timoshenko.uniform_element_mass(l, phi, 3.0, 0.7)
     assert np.allclose(got, want, rtol=1e-13, atol=1e-13 * np.abs(want).max())
     if phi == 0.0:
         classical = 3.0 * l / 420 * np.array(
@@ -148,7 +148,7 @@ def test_mass_and_its_moments_are_preserved_exactly():
     j = rng.uniform(0.0, 5e6, len(edges) - 1)
     x = np.linspace(edges[0], edges[-1], 61)
     phi = rng.uniform(0.0, 0.5, 60)
-    mm = beam.assemble(beam.element_mass(x, phi, edges, m, j))
+    mm = timoshenko.assemble(timoshenko.element_mass(x, phi, edges, m, j))
     one = np.zeros(122)
     one[0::2] = 1.0
     lin = np.zeros(122)
@@ -162,7 +162,7 @@ def test_mass_and_its_moments_are_preserved_exactly():
 
 def test_stiffness_average_is_compliance_weighted():
     """An element half over EI1 and half over EI2 gets the harmonic mean 2/(1/EI1 + 1/EI2)."""
-    ei_e, kga_e = beam.element_stiffness_properties(
+    ei_e, kga_e = timoshenko.element_stiffness_properties(
         np.array([0.0, 2.0]), np.array([0.0, 1.0, 2.0]), np.array([1.0, 3.0]), np.array([np.inf, np.inf])
     )
     assert ei_e[0] == pytest.approx(1.5)
@@ -289,9 +289,9 @@ def test_modes_are_mass_orthogonal():
     edges, mass, ei, kga, m_inf = s175_like()
     x = np.linspace(edges[0], edges[-1], 61)
     md = beam.free_free_modes(edges, mass + m_inf, ei, kga, rotary_kg_m=mass * 4.45**2, n_elastic_modes=5)
-    ei_e, kga_e = beam.element_stiffness_properties(x, edges, ei, kga)
-    phi = beam.shear_parameter(np.diff(x), ei_e, kga_e)
-    mm = beam.assemble(beam.element_mass(x, phi, edges, mass + m_inf, mass * 4.45**2))
+    ei_e, kga_e = timoshenko.element_stiffness_properties(x, edges, ei, kga)
+    phi = timoshenko.shear_parameter(np.diff(x), ei_e, kga_e)
+    mm = timoshenko.assemble(timoshenko.element_mass(x, phi, edges, mass + m_inf, mass * 4.45**2))
     u = np.zeros((122, 7))
     u[0::2] = md.deflection_m.T
     u[1::2] = md.rotation_rad.T

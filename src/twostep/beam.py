@@ -53,14 +53,12 @@ import numpy as np
 import scipy.linalg
 
 from twostep.strips import Strips
-from twostep.timoshenko import (  # noqa: F401 (element functions are part of beam's interface)
+from twostep.timoshenko import (
     assemble,
     element_mass,
     element_stiffness,
     element_stiffness_properties,
-    shape_functions,
     shear_parameter,
-    uniform_element_mass,
 )
 
 #: Beam theories of ``modes.beam``.
