@@ -9,6 +9,7 @@ from twostep.stages import (
     PLOTS,
     STAGES,
     code_files,
+    expand_cases,
     figure_paths,
     input_files,
     params_json,
@@ -44,12 +45,7 @@ def job_outputs(name, ids):
     out = []
     for template in PLOTS[name].figures:
         caption, category = REPORT[template]
-        paths = (
-            [template.format(case=c) for c in ids]
-            if "{case}" in template
-            else [template]
-        )
-        out.extend(in_report(p, caption, category) for p in paths)
+        out.extend(in_report(p, caption, category) for p in expand_cases(template, ids))
     return out
 
 

@@ -46,9 +46,6 @@ class Stage:
         Config keys read, ``section.key``, or ``section`` for every key of a section.
     per_case : bool
         Whether the stage runs per wave case (in batches of ``jobs.cases_per_batch`` cases).
-    code : tuple of str
-        Modules the stage runs on besides those its module imports (found by
-        :func:`code_files`); empty for every stage today.
     files : tuple of str
         Config keys naming input files the stage reads (``ship.offsets_csv``); null keys name none.
     data : tuple of str
@@ -60,7 +57,6 @@ class Stage:
     outputs: tuple[str, ...]
     keys: tuple[str, ...]
     per_case: bool = False
-    code: tuple[str, ...] = ()
     files: tuple[str, ...] = ()
     data: tuple[str, ...] = ()
 
@@ -163,7 +159,6 @@ class Plot:
     figures: tuple[str, ...]
     keys: tuple[str, ...] = ()
     per_case: bool = False
-    code: tuple[str, ...] = ()
     files: tuple[str, ...] = ()
     data: tuple[str, ...] = ()
 
@@ -358,17 +353,15 @@ def _relative(key: str, case: str | None) -> str:
     return path
 
 
+def expand_cases(template: str, cases) -> list[str]:
+    """``template`` for every case id of ``cases`` if it holds ``{case}``, else ``template`` alone."""
+    return [template.format(case=c) for c in cases] if "{case}" in template else [template]
+
+
 def stage_tables(name: str, config: Mapping, cases, which: str) -> list[str]:
     """Relative paths of the ``inputs`` or ``outputs`` of stage ``name`` for the case ids ``cases``."""
-    out = []
-    for key in getattr(_job(name), which):
-        if not table_enabled(key, config):
-            continue
-        if "{case}" in TABLES[key].path:
-            out.extend(_relative(key, c) for c in cases)
-        else:
-            out.append(_relative(key, None))
-    return out
+    keys = [k for k in getattr(_job(name), which) if table_enabled(k, config)]
+    return [p for k in keys for p in expand_cases(TABLES[k].path, cases)]
 
 
 def case_values(case: Mapping) -> dict[str, float]:
@@ -415,10 +408,7 @@ def run_stage(
 
 def figure_paths(name: str, cases) -> list[str]:
     """The figures plot ``name`` draws for the case ids ``cases``."""
-    out = []
-    for f in PLOTS[name].figures:
-        out.extend(f.format(case=c) for c in cases) if "{case}" in f else out.append(f)
-    return out
+    return [p for f in PLOTS[name].figures for p in expand_cases(f, cases)]
 
 
 def main(name: str, argv: list[str] | None = None) -> int:
