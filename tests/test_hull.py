@@ -359,7 +359,7 @@ def test_distribution_must_cover_the_strips(tmp_path):
     path.write_text("x_m,ei_nm2,shear_area_m2\n10,1e12,1\n180,1e12,1\n")
     data = offsets.read_stiffness_csv(path)
     assert data == {"x_m": [10.0, 180.0], "ei_nm2": [1e12, 1e12], "shear_area_m2": [1.0, 1.0]}
-    with pytest.raises(HullError, match=rf"stiffness file {re.escape(str(path))}: x_m covers 10.0 to 180.0 m; expected it to cover"):
+    with pytest.raises(HullError, match=rf"stiffness file {re.escape(str(path))} \('hull.stiffness_csv'\): x_m covers 10.0 to 180.0 m; expected it to cover"):
         run_hull(tmp_path, stiffness_csv=str(path))
     x = np.array([10.0, 95.0, 180.0])
     on = hull.distribution_on_strips(data, x, source="here")

@@ -222,6 +222,7 @@ def mass_distribution(config: dict, strips, hs: dict) -> np.ndarray:
             )
         except np.linalg.LinAlgError as exc:
             raise HullError(f"the trapezoidal weight distribution cannot be solved on these strips ({exc})") from None
+        log.info("trapezoidal mass ordinates: AP %.2f t/m, SS2.5-SS7.5 %.2f t/m, FP %.2f t/m", *(ords / 1e3))
         return ords @ hull.trapezoidal_mass_basis(x, length)
     mass = hull.distribution_on_strips(read_mass_csv(path), x, source=f"mass file {path} ('hull.mass_csv')")[
         "mass_kg_m"
@@ -234,11 +235,14 @@ def mass_distribution(config: dict, strips, hs: dict) -> np.ndarray:
             f"displacement {disp:.6g} kg within 5 % and the LCB {lcb:.3f} m within 1 % of L (the ship floats at the "
             "design draught)"
         )
+    if abs(total / disp - 1) > 0.005:
+        log.warning("user mass differs from the displacement by %.2f %%", 100 * (total / disp - 1))
     return mass
 
 
 def stiffness_distribution(config: dict, strips) -> tuple[np.ndarray, np.ndarray]:
-    """EI [N m^2] and kappa A G [N] at every strip, as the hull stage makes them (parametric or ``hull.stiffness_csv``).
+    """EI [N m^2] and the effective shear area kappa A [m^2] at every strip, as the hull stage
+    makes them (parametric or ``hull.stiffness_csv``).
 
     Raises
     ------
@@ -262,7 +266,7 @@ def stiffness_distribution(config: dict, strips) -> tuple[np.ndarray, np.ndarray
             read_stiffness_csv(path), strips.x_m, source=f"stiffness file {path} ('hull.stiffness_csv')"
         )
         ei, area = st["ei_nm2"], st["shear_area_m2"]
-    return ei, area * p["shear_modulus_pa"]
+    return ei, area
 
 
 # --------------------------------------------------------------------------- the modes
@@ -307,7 +311,7 @@ def lewis_added_mass(breadth_m, draught_m, area_m2, *, water_density_kg_m3: floa
     return np.where(ok, water_density_kg_m3 * math.pi / 2 * (bb / 2) ** 2 * coef, 0.0)
 
 
-def wet_frequencies(config: dict, strips, mass_kg_m, ei_nm2, kga_n) -> np.ndarray:
+def wet_frequencies(config: dict, strips, mass_kg_m, ei_nm2, shear_area_m2) -> np.ndarray:
     """Estimate of the wet elastic natural frequencies the modes stage will find [Hz].
 
     The modes stage's model (:mod:`twostep.beam`: the same elements of :mod:`twostep.timoshenko`,
@@ -324,6 +328,7 @@ def wet_frequencies(config: dict, strips, mass_kg_m, ei_nm2, kga_n) -> np.ndarra
         2-node, 3-node, ... frequencies [Hz].
     """
     modes, ship = config["modes"], config["ship"]
+    kga_n = shear_area_m2 * config["hull"]["shear_modulus_pa"]
     edges = strips.edges_m
     x = np.linspace(edges[0], edges[-1], min(modes["n_elements"], ESTIMATE_MAX_ELEMENTS) + 1)
     length = np.diff(x)
@@ -359,10 +364,10 @@ def time_step_limit(config: dict, wet_hz) -> tuple[float, float, int]:
     return 1.0 / (f * STEPS_PER_PERIOD), f, n + 1
 
 
-def _time_step_errors(config: dict, strips, mass, ei, kga) -> list[str]:
+def _time_step_errors(config: dict, strips, mass, ei, shear_area) -> list[str]:
     dt = config["linear"]["time_step_s"]
     try:
-        wet_hz = wet_frequencies(config, strips, mass, ei, kga)
+        wet_hz = wet_frequencies(config, strips, mass, ei, shear_area)
     except np.linalg.LinAlgError as exc:
         log.warning(
             "the wet modes could not be estimated before the run (%s): 'linear.time_step_s' is not checked", exc
