@@ -41,8 +41,12 @@ localrules:
 rule all:
     default_target: True
     input:
-        [stage_tables(n, config, CASES, "outputs") for n in STAGES if n not in SKIPPED],
-        [figure_paths(n, CASES) for n in PLOTS if n not in SKIPPED],
+        [
+            stage_tables(n, config, job_ids(config, n), "outputs")
+            for n in STAGES
+            if n not in SKIPPED
+        ],
+        [figure_paths(n, CASES, config) for n in PLOTS if n not in SKIPPED],
         variant_outputs(),
 
 

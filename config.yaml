@@ -105,3 +105,15 @@ variants:
     hull: {stiffness_factor: 1.3}
   added_mass_0p72:               # the 2-D added mass of the wet modes reduced for 3-D flow (J ~ 0.72 at L/B ~ 7)
     modes: {added_mass_factor: 0.72}
+
+# Irregular head seas at the configured speed (results/seastates/<id>/; README: "Irregular seas").
+# `sea_states: []` runs none.
+sea_states:
+  - id: hs5p8_tp10p6             # the peak wavelength is the ship's length (README: "Irregular seas")
+    hs_m: 5.8                    # significant wave height
+    tp_s: 10.6                   # peak period
+    spectrum: jonswap            # jonswap | pierson_moskowitz
+    gamma: 3.3
+    duration_s: 10800.0          # 3 hours
+    realizations: 1
+    seed: 1                      # realization k draws from numpy.random.default_rng([seed, k])

@@ -5,12 +5,14 @@ their speed varies by a factor of two). Run from the repository:
     .venv/bin/python benchmarks/bench_workflow.py [--cores 2] [--repeat 1]
 
 Figures of the stage layer (issue 10), for the nine regular-wave cases alone (the default config
-with `variants: {}`): the cold run from an empty results/ folder; the rerun after a slamming
+with `variants: {}` and `sea_states: []`): the cold run from an empty results/ folder; the rerun after a slamming
 parameter changes (slamming, whipping, superposition and the aggregates, every case); the rerun
 after a whipping parameter changes; a dry run (`snakemake -n`) of the finished workflow; the size of
-results/. The issue's targets were set with the reference loop at 1.13 s. Then the cold run of the
-default config with its ensemble of method variants, and its ratio to the cold run without
-(issue 11: at most 2).
+results/. The issue's targets were set with the reference loop at 1.13 s. Then the cold run with the
+default sea state and no variants, and what the sea state adds to the cold run (issue 13: at most
+15 s); then the cold run of the default config (its ensemble of method variants and its sea state),
+and the ratio of the ensemble's cold run to the run without variants (issue 11: at most 2), both
+with the sea state.
 """
 
 from __future__ import annotations
@@ -44,9 +46,11 @@ def reference_loop_s() -> float:
     return time.perf_counter() - t0
 
 
-def without_variants(work: Path) -> None:
+def without(work: Path, *sections: str) -> None:
+    """Empty the ``variants`` or ``sea_states`` of the config in ``work``."""
     cfg = yaml.safe_load((work / "config.yaml").read_text())
-    cfg["variants"] = {}
+    for section in sections:
+        cfg[section] = {} if section == "variants" else []
     (work / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
 
 
@@ -64,7 +68,7 @@ def measure(cores: int) -> dict[str, float]:
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         shutil.copy(REPO / "config.yaml", work / "config.yaml")
-        without_variants(work)
+        without(work, "variants", "sea_states")
         out = {"ref_before": reference_loop_s()}
         out["cold"] = snakemake(work, cores)
         out["size"] = size_mb(work / "results")
@@ -73,6 +77,11 @@ def measure(cores: int) -> dict[str, float]:
         out["slamming"] = snakemake(work, cores)
         bump(work, "whipping", "log_decrement", 1.05)
         out["whipping"] = snakemake(work, cores)
+    with tempfile.TemporaryDirectory() as tmp:
+        work = Path(tmp)
+        shutil.copy(REPO / "config.yaml", work / "config.yaml")
+        without(work, "variants")
+        out["sea"] = snakemake(work, cores)
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
         shutil.copy(REPO / "config.yaml", work / "config.yaml")
@@ -102,8 +111,11 @@ def main() -> None:
         ):
             print(f"  {label}, -j{args.cores}: {m[key]:.1f} s wall ({m[key] * scale:.1f} s; target <= {target} s)")
         print(f"  size of results/: {m['size']:.1f} MB (target <= 50 MB)")
-        print(f"  cold run of the default config with its {m['n_variants']} method variants: {m['ensemble']:.1f} s wall "
-              f"({m['ensemble'] * scale:.1f} s), {m['ensemble'] / m['cold']:.2f} times the run without variants "
+        extra = m["sea"] - m["cold"]
+        print(f"  cold run with the default sea state, no variants: {m['sea']:.1f} s wall ({m['sea'] * scale:.1f} s); the sea "
+              f"state adds {extra:.1f} s ({extra * scale:.1f} s; target <= 15 s)")
+        print(f"  cold run of the default config (its {m['n_variants']} method variants and its sea state): {m['ensemble']:.1f} s "
+              f"wall ({m['ensemble'] * scale:.1f} s), {m['ensemble'] / m['sea']:.2f} times the run without variants "
               f"(target <= 2); results/ {m['ensemble_size']:.1f} MB")
 
 

@@ -94,9 +94,13 @@ class Pipeline:
 
     def stage(self, name: str, cases=None):
         from twostep.config import cases as all_cases
+        from twostep.config import realizations
         from twostep.stages import run_stage, stage_params
 
-        known = all_cases(self.cfg)
+        from twostep.stages import STAGES
+
+        by_realization = name in STAGES and STAGES[name].per_case and STAGES[name].unit == "realization"
+        known = realizations(self.cfg) if by_realization else all_cases(self.cfg)
         chosen = known if cases is None else {c: known[c] for c in cases}
         run_stage(name, stage_params(self.cfg, name), self.paths, chosen)
         return self
@@ -130,6 +134,10 @@ class Pipeline:
 
     def superpose(self, case: str):
         return self.stage("superpose", [case])
+
+    def sea_states(self):
+        """Every realization of every sea state, then their statistics (needs the stages to the modes)."""
+        return self.stage("sea_realization").stage("sea_statistics")
 
     def all(self, cases: list[str]):
         """The once-per-run stages to the modes, then the per-case stages to the superposition."""

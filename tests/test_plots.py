@@ -175,7 +175,7 @@ def assert_png(path) -> None:
         im.verify()
 
 
-@pytest.mark.parametrize("name", list(PLOTS))
+@pytest.mark.parametrize("name", [n for n in PLOTS if n != "plot_seastates"])  # tests/test_seastates.py draws it
 def test_every_figure_is_written(root, name):
     """Every figure of the job, for every case of a per-case job, is a PNG (and none is left over)."""
     cases = CASES if PLOTS[name].per_case or name in ("plot_benchmark", "plot_stiffness_scan", "plot_ensemble") else {}

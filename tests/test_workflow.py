@@ -55,6 +55,7 @@ def test_hull_stage_runs_in_its_own_directory(tmp_path):
 def _small_config(tmp_path):
     cfg = default_config()
     cfg["variants"] = {}  # the base alone (tests/test_variants.py runs variants)
+    cfg["sea_states"] = []  # the regular waves alone (tests/test_seastates.py runs sea states)
     cfg["hull"]["n_strips"] = 20
     cfg["hydro"].update(n_omega=100, n_impact_draughts=30)
     cfg["waves"] = {"wavelength_over_length": [1.0], "wavelength_over_height": [30, 20]}

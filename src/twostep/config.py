@@ -24,14 +24,16 @@ from pathlib import Path
 import yaml
 
 from twostep import GRAVITY_M_S2
+from twostep.packaged import schema_path
 
 
 class ConfigError(ValueError):
     """A configuration value (or an input file it names) that the workflow cannot run with."""
 
 
-#: The JSON Schema of config.yaml: keys, types, bounds and the one source of every default.
-SCHEMA_PATH = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+#: The JSON Schema of config.yaml: keys, types, bounds and the one source of every default (the
+#: package's copy in a wheel, the clone's file in an editable install: :mod:`twostep.packaged`).
+SCHEMA_PATH = schema_path()
 
 #: The ``ship`` keys a hull of the user's own (``ship.offsets_csv`` set) must state in the config:
 #: the schema's defaults are the S175's.
@@ -187,6 +189,27 @@ def case_ids(config: dict) -> list[str]:
     return list(cases(config))
 
 
+def sea_states(config: dict) -> dict[str, dict]:
+    """Every sea state of ``sea_states`` (validated, defaults filled in): id -> its keys, in config order."""
+    return {s["id"]: dict(s) for s in config.get("sea_states", [])}
+
+
+def realization_id(sea_state: str, k: int) -> str:
+    """Id of realization ``k`` (1, 2, ...) of sea state ``sea_state``: ``hs5p8_tp10p6/r1``, its folder
+    below ``results/seastates/``."""
+    return f"{sea_state}/r{int(k)}"
+
+
+def realizations(config: dict) -> dict[str, dict]:
+    """Every realization of every sea state: id (:func:`realization_id`) -> the sea state's keys with
+    ``sea_state`` (its id) and ``realization`` (k, from 1), in config order."""
+    out = {}
+    for sid, s in sea_states(config).items():
+        for k in range(1, int(s["realizations"]) + 1):
+            out[realization_id(sid, k)] = {**{key: v for key, v in s.items() if key != "id"}, "sea_state": sid, "realization": k}
+    return out
+
+
 # --------------------------------------------------------------------------- checks
 def _key(path) -> str:
     return ".".join(str(p) for p in path) or "(top level)"
@@ -282,12 +305,15 @@ def _integral_floats_to_int(config: dict, schema: dict) -> None:
     """Integer keys given as integral floats (``40.0``, which the schema accepts as an integer) made ints."""
     for section, sub in schema.get("properties", {}).items():
         values = config.get(section)
-        if not isinstance(values, dict):
-            continue
-        for key, spec in sub.get("properties", {}).items():
-            value = values.get(key)
-            if spec.get("type") == "integer" and isinstance(value, float) and value.is_integer():
-                values[key] = int(value)
+        items = values if isinstance(values, list) else [values]  # a section, or a list of mappings
+        spec_of = sub.get("items", {}) if isinstance(values, list) else sub
+        for item in items:
+            if not isinstance(item, dict):
+                continue
+            for key, spec in spec_of.get("properties", {}).items():
+                value = item.get(key)
+                if spec.get("type") == "integer" and isinstance(value, float) and value.is_integer():
+                    item[key] = int(value)
 
 
 def _file_errors(config: dict) -> list[str]:
@@ -362,9 +388,21 @@ def _model_errors(config: dict) -> list[str]:
     return msgs
 
 
+def _sea_state_errors(config: dict) -> list[str]:
+    """Two sea states with one id (the id names their folder)."""
+    ids = [s["id"] for s in config.get("sea_states", [])]
+    return [
+        f"'sea_states' has the id {i!r} {ids.count(i)} times: expected a distinct id for every sea state (its folder "
+        f"results/seastates/{i}/)"
+        for i in dict.fromkeys(ids)
+        if ids.count(i) > 1
+    ]
+
+
 def _cross_errors(config: dict) -> list[str]:
     """The checks of the filled-in config that the schema cannot express."""
-    return _order_errors(config) + _file_errors(config) + _frequency_errors(config) + _model_errors(config)
+    return (_order_errors(config) + _file_errors(config) + _frequency_errors(config) + _model_errors(config)
+            + _sea_state_errors(config))
 
 
 def encounter_frequency(wavelength_m: float, speed_m_s: float) -> float:
@@ -423,6 +461,10 @@ def fill_defaults(instance: dict, schema: dict) -> dict:
             instance[key] = copy.deepcopy(sub["default"])
         if isinstance(instance.get(key), dict) and "properties" in sub:
             fill_defaults(instance[key], sub)
+        if isinstance(instance.get(key), list) and "properties" in sub.get("items", {}):  # a list of mappings
+            for item in instance[key]:
+                if isinstance(item, dict):
+                    fill_defaults(item, sub["items"])
     return instance
 
 

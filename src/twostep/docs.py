@@ -15,8 +15,9 @@ from pathlib import Path
 import yaml
 
 from twostep import io
+from twostep.packaged import schema_path
 
-SCHEMA = Path(__file__).resolve().parents[2] / "workflow" / "schemas" / "config.schema.yaml"
+SCHEMA = schema_path()
 
 
 def _bounds(spec: dict) -> str:
@@ -42,11 +43,17 @@ def config_markdown(schema_path: Path = SCHEMA) -> str:
     schema = yaml.safe_load(Path(schema_path).read_text())
     lines = ["| key | type | default | allowed | meaning |", "|---|---|---|---|---|"]
     for section, sec in schema["properties"].items():
-        for key, spec in sec.get("properties", {}).items():
+        keys = sec.get("properties", {})
+        prefix = section
+        if "properties" in sec.get("items", {}):  # a list of mappings (the sea states): the list, then its keys
+            lines.append(f"| `{section}` | list | `{sec.get('default')}` | | {sec.get('description', '')} |")
+            keys, prefix = sec["items"]["properties"], f"{section}[]"
+        required = set(sec.get("items", {}).get("required", ()))
+        for key, spec in keys.items():
             default = spec.get("default")
-            default = "null" if default is None else f"`{default}`"
+            default = ("required" if key in required else "null") if default is None else f"`{default}`"
             lines.append(
-                f"| `{section}.{key}` | {_type(spec)} | {default} | {_bounds(spec)} | {spec.get('description', '')} |"
+                f"| `{prefix}.{key}` | {_type(spec)} | {default} | {_bounds(spec)} | {spec.get('description', '')} |"
             )
     return "\n".join(lines)
 

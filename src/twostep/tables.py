@@ -693,3 +693,136 @@ _table(
         "sagging_max_knm": "Largest of the variants' largest sagging moments [kN m]",
     },
 )
+
+
+# --------------------------------------------------------------------------- irregular seas
+_table(
+    "sea_slam_events",
+    "results/seastates/{realization}/slam_events.csv",
+    "The force pulses of the forebody strips in one realization of a sea state (the columns of a "
+    "wave case's slam_events.csv, the same physics on the long irregular record).",
+    dict(TABLES["slam_events"].columns),
+    optional=["threshold_rate_m_s"],
+)
+_table(
+    "sea_responses",
+    "results/seastates/{realization}/responses.csv",
+    "The linear and two-step records of one realization, per Table 3 item: sample mean and standard "
+    "deviation of the linear record, and the largest values; for the moments the two-step ones "
+    "(linear + whipping) too. Hogging and sagging as positive magnitudes (the largest value and minus "
+    "the smallest; for the motions and accelerations the largest up and down).",
+    {
+        "item": "Table 3 item (PITCH, RwFP, RwAP, VaFP, VaAP, VBM7.5, VBM5, VBM2)",
+        "unit": "deg, m, m/s^2 or kN m",
+        "mean_linear": "Sample mean of the linear record [unit column]",
+        "std_linear": "Sample standard deviation of the linear record [unit column]",
+        "max_linear_hog": "Largest value of the linear record [unit column]",
+        "max_linear_sag": "Minus the smallest value of the linear record [unit column]",
+        "max_two_step_hog": "Largest value of the two-step record (moments only) [unit column]",
+        "max_two_step_sag": "Minus the smallest value of the two-step record (moments only) [unit column]",
+        "duration_s": "Length of the record [s]",
+    },
+    optional=["max_two_step_hog", "max_two_step_sag"],
+)
+_table(
+    "sea_cycle_peaks",
+    "results/seastates/{realization}/peaks.csv",
+    "The vertical bending moment's peaks of one realization, one row per moment and wave cycle: the "
+    "linear record split at its zero up-crossings, and in each whole cycle the largest hogging and "
+    "sagging of the linear and of the two-step record (linear + whipping) over the same samples.",
+    {
+        "item": "VBM7.5, VBM5 or VBM2",
+        "cycle": "Cycle number in the record, from 0 [-]",
+        "t_start_s": "Zero up-crossing of the linear moment that starts the cycle [s]",
+        "t_end_s": "The next one, which ends it [s]",
+        "linear_hog_knm": "Largest linear moment in the cycle [kN m]",
+        "linear_sag_knm": "Minus the smallest linear moment in the cycle [kN m]",
+        "two_step_hog_knm": "Largest two-step moment in the cycle [kN m]",
+        "two_step_sag_knm": "Minus the smallest two-step moment in the cycle [kN m]",
+    },
+)
+_table(
+    "sea_history",
+    "results/seastates/{realization}/largest_slam.csv",
+    "A stretch of one realization around the bottom slam with the largest peak force (or, with no "
+    "bottom slam, around the largest two-step VBM5), for the time-history figure.",
+    {
+        "t_s": "Time in the record [s]",
+        "wave_fp_m": "Wave elevation at the FP [m]",
+        "relative_motion_fp_m": "Relative motion at the FP, positive when the hull rises [m]",
+        "slam_force_kn": "Slam force (bottom and momentum) on the forebody, upward [kN]",
+        "vbm5_linear_knm": "Linear vertical bending moment at midship, hogging + [kN m]",
+        "vbm5_whipping_knm": "Whipping moment at midship [kN m]",
+        "vbm5_two_step_knm": "Linear + whipping moment at midship [kN m]",
+    },
+)
+_table(
+    "sea_state",
+    "results/seastates/{sea_state}/sea_state.csv",
+    "The sea state and its spectral model (long format): the spectrum's parameters, the frequency band "
+    "of the transfer functions it is truncated to, the share of the wave variance in that band, and the "
+    "realizations' time axis.",
+    {
+        "quantity": "hs_m, tp_s, gamma, speed_m_s, omega_min_rad_s, omega_max_rad_s, encounter_omega_min_rad_s, "
+        "encounter_omega_max_rad_s, wave_variance_m2, wave_variance_in_band_m2, variance_fraction_in_band, "
+        "hs_in_band_m, wave_tz_s, n_components, time_step_s, duration_s, realizations, seed",
+        "value": "Its value",
+        "unit": "Its unit",
+    },
+)
+_table(
+    "sea_statistics",
+    "results/seastates/{sea_state}/statistics.csv",
+    "Short-term statistics of a sea state per Table 3 item: the spectral moments of the linear response "
+    "over the encounter frequency, with the Rayleigh expectations they give, beside the realizations' "
+    "sample values; for the moments the largest linear and two-step hogging and sagging over the "
+    "realizations and their ratio, the whipping factor.",
+    {
+        "item": "Table 3 item",
+        "unit": "deg, m, m/s^2 or kN m",
+        "m0": "Zeroth spectral moment of the linear response over the encounter frequency, int S(omega_e) d omega_e "
+        "[unit^2]",
+        "m2": "Second spectral moment, int omega_e^2 S d omega_e [unit^2 rad^2/s^2]",
+        "m4": "Fourth spectral moment, int omega_e^4 S d omega_e [unit^2 rad^4/s^4]",
+        "significant_amplitude": "Significant amplitude 2 sqrt(m0) [unit column]",
+        "tz_s": "Mean zero up-crossing period 2 pi sqrt(m0/m2) [s]",
+        "expected_max_linear": "Expected largest maximum of the linear response in one realization's duration, "
+        "Rayleigh-distributed peaks [unit column]",
+        "sim_std_linear": "Standard deviation of the linear records, all realizations pooled [unit column]",
+        "sim_std_error": "Relative standard error of sim_std_linear expected from the spectrum and the records' "
+        "total length [-]",
+        "max_linear_hog": "Largest linear value over the realizations [unit column]",
+        "max_linear_sag": "Largest minus the smallest linear value over the realizations [unit column]",
+        "max_two_step_hog": "Largest two-step value over the realizations (moments only) [unit column]",
+        "max_two_step_sag": "Largest sagging two-step value over the realizations (moments only) [unit column]",
+        "whipping_factor_hog": "max_two_step_hog / max_linear_hog [-]",
+        "whipping_factor_sag": "max_two_step_sag / max_linear_sag [-]",
+    },
+    optional=["max_two_step_hog", "max_two_step_sag", "whipping_factor_hog", "whipping_factor_sag"],
+)
+_table(
+    "sea_slam_rates",
+    "results/seastates/{sea_state}/slam_rates.csv",
+    "Bottom slams per hour at every forebody strip: counted in the realizations (bottom events of "
+    "slam_events.csv) and from Ochi's closed form with the same linear spectra, the keel's emergence "
+    "(relative motion above the local draught) followed by a re-entry faster than the threshold.",
+    {
+        "strip": "Strip number [-]",
+        "x_m": "Strip centre from the AP [m]",
+        "draught_m": "Local draught of the strip [m]",
+        "sigma_r_m": "Standard deviation of the relative motion (times the swell-up factor) [m]",
+        "sigma_r_dot_m_s": "Standard deviation of its rate in the ship's frame (times the swell-up factor) [m/s]",
+        "threshold_velocity_m_s": "Ochi's threshold velocity [m/s]",
+        "slams": "Bottom slams counted in all realizations [-]",
+        "slams_per_hour_simulated": "slams over the realizations' total length [1/h]",
+        "standard_error_per_hour": "Standard error of slams_per_hour_simulated, the count taken as Poisson [1/h]",
+        "slams_per_hour_ochi": "Ochi's rate (1/2 pi) sqrt(m2/m0) exp(-T^2/(2 m0) - v^2/(2 m2)) [1/h]",
+    },
+)
+_table(
+    "sea_peaks",
+    "results/seastates/{sea_state}/peaks.csv",
+    "Every realization's VBM peaks per wave cycle (the peaks.csv of each realization, with its "
+    "number), for the exceedance figure.",
+    {"realization": "Realization number, from 1 [-]", **TABLES["sea_cycle_peaks"].columns},
+)

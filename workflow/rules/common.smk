@@ -8,7 +8,7 @@ import sys
 import time
 from pathlib import Path
 
-from twostep.config import batches, case_ids, cases, variant_config
+from twostep.config import batches, case_ids, cases, realizations, variant_config
 from twostep.stages import (
     PLOTS,
     STAGES,
@@ -17,9 +17,11 @@ from twostep.stages import (
     figure_paths,
     chain_code_files,
     input_files,
+    job_ids,
     params_json,
     stage_params,
     stage_tables,
+    unit_ids,
     variant_layout,
 )
 from twostep.tables import TABLES
@@ -28,6 +30,11 @@ PYTHON = shlex.quote(sys.executable)
 CASES = case_ids(config)
 CASE_PARAMS = cases(config)
 BATCHES = batches(CASES, config["jobs"]["cases_per_batch"])
+# the realizations of the sea states: id (hs5p8_tp10p6/r1) -> the sea state's keys and the realization's number
+REALIZATION_PARAMS = realizations(config)
+REALIZATION_BATCHES = batches(
+    list(REALIZATION_PARAMS), config["jobs"]["realizations_per_batch"]
+)
 FIGURE_BATCHES = batches(CASES, config["jobs"]["figures_per_batch"])
 # method variants: name -> (its whole config, the stages it recomputes, the tables it reads from the base)
 VARIANTS = {
@@ -42,9 +49,10 @@ def job_config(variant):
 
 
 def cases_json(ids):
-    """The case parameters of the case ids ``ids`` as JSON, for a job's --cases-json."""
+    """The parameters of the case (or realization) ids ``ids`` as JSON, for a job's --cases-json."""
     # in config order (the order of the tables and figures), each case's keys sorted
-    return json.dumps({c: dict(sorted(CASE_PARAMS[c].items())) for c in ids})
+    every = {**CASE_PARAMS, **REALIZATION_PARAMS}
+    return json.dumps({c: dict(sorted(every[c].items())) for c in ids})
 
 
 def job_inputs(name, ids):
@@ -67,7 +75,8 @@ def job_outputs(name, ids):
         caption, category = REPORT.get(
             template, (default_caption(name), "Other figures")
         )
-        out.extend(in_report(p, caption, category) for p in expand_cases(template, ids))
+        paths = expand_cases(template, ids, unit_ids(config, name, ids))
+        out.extend(in_report(p, caption, category) for p in paths)
     return out
 
 
@@ -147,8 +156,11 @@ REPORT = {
 }
 
 
-# the ensemble and its figures only with method variants (with none they would repeat the base)
+# the ensemble and its figures only with method variants (with none they would repeat the base), the
+# sea states' stages only with sea states
 SKIPPED = set() if config["variants"] else {"ensemble", "plot_ensemble"}
+if not REALIZATION_PARAMS:
+    SKIPPED |= {"sea_realization", "sea_statistics", "plot_seastates"}
 # the jobs to make rules of: (rule name, stage or plot, case ids, per-case logs?)
 ONCE = [
     (n, n, CASES, False)
@@ -164,7 +176,9 @@ BATCHED = [
     (f"{n}_{b}", n, ids, True)
     for n, job in STAGES.items()
     if job.per_case
-    for b, ids in BATCHES.items()
+    for b, ids in (
+        REALIZATION_BATCHES if job.unit == "realization" else BATCHES
+    ).items()
 ]
 BATCHED += [
     (f"{n}_{b}", n, ids, False)

@@ -53,10 +53,10 @@ for _rule, _variant in VARIANT_JOBS:
             STAGE_COMMAND
 
 
-for _name in [n for n, s in STAGES.items() if s.per_case]:
+for _name in [n for n, s in STAGES.items() if s.per_case and n not in SKIPPED]:
 
     rule:
         name:
             _name
         input:
-            stage_tables(_name, config, CASES, "outputs"),
+            stage_tables(_name, config, job_ids(config, _name), "outputs"),

@@ -166,6 +166,7 @@ properties:
       figures_per_batch: {type: integer, minimum: 1, maximum: 10000, default: 10, description: "Wave cases whose figures (slamming, time history) one figure job draws: a figure job starts matplotlib (about 0.7 s, twice a stage job's start-up), so figures are batched twice as coarsely as the stages; the nine default cases make one job of each kind [-]"}
       ensemble: {type: boolean, default: true, description: "Run the method variants of 'variants' beside the base (the ensemble); false runs the base alone, e.g. with --config 'jobs={ensemble: false}' while tuning (a --config cannot empty the variants: Snakemake merges mappings)"}
       cases_per_batch: {type: integer, minimum: 1, maximum: 10000, default: 5, description: "Wave cases a per-case stage runs in one job: a job's start-up (about 0.5 s) is paid once per batch, every case keeps its own files; 5 splits the nine default cases into two jobs for -j2, and a cluster sweep wants larger batches [-]"}
+      realizations_per_batch: {type: integer, minimum: 1, maximum: 10000, default: 1, description: "Realizations of the sea states a sea-state job runs: a 3-hour realization is several seconds of work, so one a job fills the cores [-]"}
   variants:
     type: object
     # the default ensemble (the README gives the reason for each)
@@ -180,3 +181,22 @@ properties:
     propertyNames: {pattern: "^[a-z][a-z0-9_]*$", not: {const: base}}
     additionalProperties: {type: object}
     description: "Method variants run beside the base (the top-level config): name -> the keys it changes, a partial config of the sections hull, hydro, linear, modes, slamming, whipping (each key checked as at the top level). Variant v writes its tables under results/variants/v/ and reads the base's for every stage it does not change; results/ensemble/ gathers the spread. Names: lower case letters, digits and _, not base"
+  sea_states:
+    type: array
+    # the README's "Irregular seas" gives the reason for the default sea state
+    default:
+      - {id: hs5p8_tp10p6, hs_m: 5.8, tp_s: 10.6, spectrum: jonswap, gamma: 3.3, duration_s: 10800.0, realizations: 1, seed: 1}
+    description: "Irregular head seas at the configured speed (results/seastates/<id>/): a list of sea states, each a mapping of the keys below; [] runs none"
+    items:
+      type: object
+      additionalProperties: false
+      required: [id, hs_m, tp_s]
+      properties:
+        id: {type: string, pattern: "^[a-z][a-z0-9_]*$", description: "Name of the sea state: its folder results/seastates/<id>/ (lower case letters, digits and _, starting with a letter)"}
+        hs_m: {type: number, exclusiveMinimum: 0, maximum: 30, description: "Significant wave height Hs = 4 sqrt(m0) [m]"}
+        tp_s: {type: number, exclusiveMinimum: 0, maximum: 40, description: "Peak period Tp of the wave spectrum [s]"}
+        spectrum: {enum: [jonswap, pierson_moskowitz], default: jonswap, description: "Wave spectrum: JONSWAP with peak enhancement gamma, or Pierson-Moskowitz (JONSWAP with gamma = 1), both in Hs and Tp as DNV-RP-C205"}
+        gamma: {type: number, minimum: 1, maximum: 10, default: 3.3, description: "JONSWAP peak enhancement factor (ignored by pierson_moskowitz); 3.3 is the mean of the JONSWAP measurements [-]"}
+        duration_s: {type: number, minimum: 60, maximum: 1000000, default: 10800.0, description: "Length of each realization [s]; 3 hours is the usual duration of a design sea state"}
+        realizations: {type: integer, minimum: 1, maximum: 1000, default: 1, description: "Independent realizations (random wave amplitudes and phases) of the sea state [-]"}
+        seed: {type: integer, minimum: 0, maximum: 4294967295, default: 1, description: "Seed of the random waves: realization k (1, 2, ...) draws from numpy.random.default_rng([seed, k]), so every run of the same config has the same waves [-]"}

@@ -41,11 +41,15 @@ class Stage:
         Stage (and module) name.
     inputs, outputs : tuple of str
         Table keys read and written. A table whose path holds ``{case}`` is read or written for
-        every case of the job: the cases of its batch for a per-case stage, all cases otherwise.
+        every case of the job: the cases of its batch for a per-case stage, all cases otherwise;
+        one whose path holds ``{realization}`` or ``{sea_state}`` for every realization or sea
+        state of the job likewise (:data:`PLACEHOLDERS`).
     keys : tuple of str
         Config keys read, ``section.key``, or ``section`` for every key of a section.
     per_case : bool
-        Whether the stage runs per wave case (in batches of ``jobs.cases_per_batch`` cases).
+        Whether the stage runs per wave case (in batches of ``jobs.cases_per_batch`` cases), or per
+        realization of a sea state with ``unit`` ``realization`` (batches of
+        ``jobs.realizations_per_batch``).
     files : tuple of str
         Config keys naming input files the stage reads (``ship.offsets_csv``); null keys name none.
     data : tuple of str
@@ -63,10 +67,16 @@ class Stage:
     files: tuple[str, ...] = ()
     data: tuple[str, ...] = ()
     variant_inputs: tuple[str, ...] = ()
+    unit: str = "case"
 
     @property
     def module(self) -> str:
         return f"twostep.stages.{self.name}"
+
+
+#: What a table's path may be per: a regular-wave case (``wl1.00_h20``), a realization of a sea
+#: state (``hs5p8_tp10p6/r1``) or a sea state (``hs5p8_tp10p6``); at most one of them in a path.
+PLACEHOLDERS = ("case", "realization", "sea_state")
 
 
 
@@ -226,6 +236,40 @@ STAGES: dict[str, Stage] = {
             keys=(),
             variant_inputs=("summary", "envelope"),
         ),
+        Stage(
+            "sea_realization",
+            # one realization of a sea state: the linear records from the transfer functions, then
+            # the slamming, whipping and superposition of the wave cases on the long record
+            inputs=("transfer_functions", "sections", "contours", "impact_added_mass", "mode_frequencies",
+                    "mode_shapes", "wet_mass"),
+            outputs=("sea_slam_events", "sea_responses", "sea_cycle_peaks", "sea_history"),
+            keys=(
+                "slamming",
+                "whipping.log_decrement",
+                "whipping.n_elastic_modes",
+                "whipping.rigid_modes",
+                "linear.time_step_s",
+                "ship.length_m",
+                "ship.water_density_kg_m3",
+                "speed.froude_number",
+            ),
+            per_case=True,
+            unit="realization",
+        ),
+        Stage(
+            "sea_statistics",
+            inputs=("transfer_functions", "sections", "sea_slam_events", "sea_responses", "sea_cycle_peaks"),
+            outputs=("sea_state", "sea_statistics", "sea_slam_rates", "sea_peaks"),
+            keys=(
+                "sea_states",
+                "slamming.forebody_from_x_over_l",
+                "slamming.threshold_velocity_coefficient",
+                "slamming.swell_up_factor",
+                "linear.time_step_s",
+                "ship.length_m",
+                "speed.froude_number",
+            ),
+        ),
     ]
 }
 
@@ -313,6 +357,17 @@ PLOTS: dict[str, Plot] = {
             figures=("results/figures/ensemble_vs_height.png", "results/figures/ensemble_envelopes.png"),
             keys=("ship.length_m", "ship.name", "ship.offsets_csv"),
         ),
+        Plot(
+            "plot_seastates",
+            "twostep.plots.seastates",
+            inputs=("sea_state", "sea_statistics", "sea_slam_rates", "sea_peaks", "sea_history", "sea_slam_events"),
+            figures=(
+                "results/figures/seastate_{sea_state}_exceedance.png",
+                "results/figures/seastate_{sea_state}_slam_rates.png",
+                "results/figures/seastate_{sea_state}_largest_slam.png",
+            ),
+            keys=("sea_states", "ship.name", "ship.length_m"),
+        ),
     ]
 }
 
@@ -339,8 +394,10 @@ def stage_params(config: Mapping, name: str) -> dict:
         section, _, leaf = key.partition(".")
         if leaf:
             out.setdefault(section, {})[leaf] = _get(config, key)
-        else:
+        elif isinstance(config[section], dict):
             out[section] = dict(config[section])
+        else:  # a list (the sea states)
+            out[section] = [dict(v) if isinstance(v, dict) else v for v in config[section]]
     if getattr(_job(name), "variant_inputs", ()):
         out.setdefault(name, {})["variants"] = variant_sources(config, _job(name).variant_inputs)
     return out
@@ -457,18 +514,51 @@ class Paths:
         return Path(self.inputs.get(key, self.root)) / table_path(key, case, None if key in self.reused else self.variant)
 
 
+def placeholder(template: str) -> str | None:
+    """The :data:`PLACEHOLDERS` name in a path template (``case`` for ``results/cases/{case}/...``), or None."""
+    return next((p for p in PLACEHOLDERS if "{" + p + "}" in template), None)
+
+
 def _relative(key: str, case: str | None) -> str:
     path = TABLES[key].path
-    if "{case}" in path:
+    name = placeholder(path)
+    if name is not None:
         if case is None:
-            raise ValueError(f"table {key!r} is per case: a case id is needed")
-        return path.format(case=case)
+            raise ValueError(f"table {key!r} is per {name}: a {name} id is needed")
+        return path.replace("{" + name + "}", case)
     return path
 
 
-def expand_cases(template: str, cases) -> list[str]:
-    """``template`` for every case id of ``cases`` if it holds ``{case}``, else ``template`` alone."""
-    return [template.format(case=c) for c in cases] if "{case}" in template else [template]
+def expand_cases(template: str, cases, ids: Mapping | None = None) -> list[str]:
+    """``template`` for every id of its placeholder: the case ids ``cases`` for ``{case}``, the ids of
+    ``ids[name]`` for another placeholder ``{name}`` (:data:`PLACEHOLDERS`); ``template`` alone if it
+    holds none."""
+    name = placeholder(template)
+    if name is None:
+        return [template]
+    values = cases if name == "case" else (ids or {}).get(name, [])
+    return [template.replace("{" + name + "}", v) for v in values]
+
+
+def unit_ids(config: Mapping, name: str, ids) -> dict[str, list[str]]:
+    """The ids every placeholder of stage or plot ``name``'s tables takes in a job on ``ids``: a
+    per-realization stage's realization ids are ``ids`` and its sea states theirs; otherwise ``ids``
+    are case ids and the realizations and sea states those of the config."""
+    from twostep.config import realizations, sea_states
+
+    job = _job(name)
+    if job.per_case and getattr(job, "unit", "case") == "realization":
+        every = realizations(config)
+        return {"case": [], "realization": list(ids), "sea_state": list(dict.fromkeys(every[r]["sea_state"] for r in ids))}
+    return {"case": list(ids), "realization": list(realizations(config)), "sea_state": list(sea_states(config))}
+
+
+def job_ids(config: Mapping, name: str) -> list[str]:
+    """Every id stage or plot ``name`` runs on: the realization ids of a per-realization stage, else the case ids."""
+    from twostep.config import case_ids, realizations
+
+    job = _job(name)
+    return list(realizations(config)) if job.per_case and getattr(job, "unit", "case") == "realization" else case_ids(config)
 
 
 def stage_tables(name: str, config: Mapping, cases, which: str, *, variant: str | None = None,
@@ -476,7 +566,8 @@ def stage_tables(name: str, config: Mapping, cases, which: str, *, variant: str 
     """Relative paths of the ``inputs`` or ``outputs`` of stage ``name`` for the case ids ``cases``:
     the base run's, or method variant ``variant``'s (its inputs in ``reused`` the base's)."""
     keys = [k for k in getattr(_job(name), which) if table_enabled(k, config)]
-    out = [p for k in keys for p in expand_cases(table_path(k, None, None if k in reused else variant), cases)]
+    ids = unit_ids(config, name, cases)
+    out = [p for k in keys for p in expand_cases(table_path(k, None, None if k in reused else variant), ids["case"], ids)]
     if which == "inputs" and getattr(_job(name), "variant_inputs", ()):  # the base's and every variant's
         for templates in stage_params(config, name)[name]["variants"].values():
             out += [p for t in templates.values() for p in expand_cases(t, cases)]
@@ -485,8 +576,8 @@ def stage_tables(name: str, config: Mapping, cases, which: str, *, variant: str 
 
 # --------------------------------------------------------------------------- method variants
 #: Stages run for the base alone, never for a method variant: the comparison with the study, the
-#: run's summary, the stiffness scan (a sensitivity of its own) and the ensemble.
-BASE_ONLY = ("benchmark", "summary", "stiffness_scan", "ensemble")
+#: run's summary, the stiffness scan (a sensitivity of its own), the ensemble and the sea states.
+BASE_ONLY = ("benchmark", "summary", "stiffness_scan", "ensemble", "sea_realization", "sea_statistics")
 
 
 def table_path(key: str, case: str | None = None, variant: str | None = None) -> str:
@@ -576,6 +667,8 @@ def run_stage(
         logs.mkdir(parents=True, exist_ok=True)
     if name in STAGES and STAGES[name].per_case:
         for case_id, case in (cases or {}).items():
+            if logs is not None:  # a realization's log lies in a folder of its sea state
+                (logs / f"{case_id}.log").parent.mkdir(parents=True, exist_ok=True)
             setup_logging(logs / f"{case_id}.log" if logs else None)
             logging.getLogger(STAGES[name].module).info("stage %s, case %s", name, case_id)
             module.run_case(params, paths, case_id, case)
@@ -584,9 +677,10 @@ def run_stage(
         module.run(params, paths, dict(cases or {}))
 
 
-def figure_paths(name: str, cases) -> list[str]:
-    """The figures plot ``name`` draws for the case ids ``cases``."""
-    return [p for f in PLOTS[name].figures for p in expand_cases(f, cases)]
+def figure_paths(name: str, cases, config: Mapping | None = None) -> list[str]:
+    """The figures plot ``name`` draws for the case ids ``cases`` (and the sea states of ``config``)."""
+    ids = unit_ids(config, name, cases) if config is not None else None
+    return [p for f in PLOTS[name].figures for p in expand_cases(f, cases, ids)]
 
 
 def main(name: str, argv: list[str] | None = None) -> int:
@@ -606,11 +700,12 @@ def main(name: str, argv: list[str] | None = None) -> int:
     args = ap.parse_args(argv)
     if args.config:
         from twostep.config import cases as config_cases
-        from twostep.config import load_config
+        from twostep.config import load_config, realizations
 
         config = load_config(args.config)
         params = stage_params(config, name)
-        all_cases = config_cases(config)
+        per_realization = name in STAGES and STAGES[name].per_case and STAGES[name].unit == "realization"
+        all_cases = realizations(config) if per_realization else config_cases(config)
     else:
         params = json.loads(args.params)
         all_cases = json.loads(args.cases_json) if args.cases_json else {}

@@ -152,6 +152,25 @@ def case_model(params: dict, paths: Paths, case_id: str, sc: dict, *, with_accel
         ``phi_ends`` (n_modes, 2: the shapes at the AP and FP), ``period`` [s].
     """
     n, dt = int(sc["n_samples"]), sc["time_step_s"]
+    mm = modal_model(params, paths, with_accelerations=with_accelerations)
+    t = np.arange(n) * dt
+    loads = io.read_table(paths.input("slam_loads", case_id), "slam_loads")
+    events = io.read_table(paths.input("slam_events", case_id), "slam_events")
+    load = load_matrix(loads, mm["strips"], n, dt)
+    cut = cut_entry_rows(loads, events, t[-1])
+    load_first = load_matrix(loads, mm["strips"], n, dt, rows=~cut) if cut.any() else load
+    period = sc["encounter_period_s"]
+    return {
+        "t": t, "load": load, "load_first": load_first, "period": period,
+        "first_window": superpose.first_slam_window(t, (load_first != 0).any(axis=1), period),
+        **{k: v for k, v in mm.items() if k != "strips"}, "n_cut_entry_loads": int(cut.sum()),
+    }
+
+
+def modal_model(params: dict, paths: Paths, *, with_accelerations: bool = True) -> dict:
+    """The modal model of the modes stage as the whipping readings need it (:func:`case_model`
+    without the loads): ``strips``, ``model``, ``vbm``, ``acc``, ``modes``, ``mode_names``, ``zeta``,
+    ``phi_ends`` and ``edges`` (the strip boundaries) [m]."""
     strips = Strips.from_columns(io.read_table(paths.input("sections"), "sections"))
     freq = io.read_table(paths.input("mode_frequencies"), "mode_frequencies")
     shapes = io.read_table(paths.input("mode_shapes"), "mode_shapes")
@@ -170,16 +189,8 @@ def case_model(params: dict, paths: Paths, case_id: str, sc: dict, *, with_accel
         np.concatenate([wet_mass * width, np.zeros(2)]),
         n_rigid=int((modes < 2).sum()),
     )
-    t = np.arange(n) * dt
-    loads = io.read_table(paths.input("slam_loads", case_id), "slam_loads")
-    events = io.read_table(paths.input("slam_events", case_id), "slam_events")
-    load = load_matrix(loads, strips, n, dt)
-    cut = cut_entry_rows(loads, events, t[-1])
-    load_first = load_matrix(loads, strips, n, dt, rows=~cut) if cut.any() else load
-    period = sc["encounter_period_s"]
     return {
-        "t": t, "load": load, "load_first": load_first, "period": period,
-        "first_window": superpose.first_slam_window(t, (load_first != 0).any(axis=1), period),
+        "strips": strips,
         "model": {
             "x_m": x, "width_m": width, "wet_mass_kg_m": wet_mass, "shapes": phi_all[:, : x.size],
             "omega_rad_s": 2 * np.pi * freq["wet_hz"][keep], "zeta": np.where(modes >= 2, zeta, 0.0),
@@ -187,7 +198,7 @@ def case_model(params: dict, paths: Paths, case_id: str, sc: dict, *, with_accel
         },
         "vbm": np.isin(keep, vbm_pos), "acc": np.isin(keep, acc_pos), "modes": modes,
         "mode_names": list(freq["name"][keep]), "zeta": zeta, "phi_ends": phi_all[:, x.size :],
-        "n_cut_entry_loads": int(cut.sum()), "edges": strips.edges_m,
+        "edges": strips.edges_m,
     }
 
 
