@@ -31,6 +31,7 @@ if not config["jobs"]["ensemble"]:
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/resources.smk"
 include: "workflow/rules/stages.smk"
 
 

@@ -127,8 +127,8 @@ def test_config_yaml_values_are_the_schema_defaults():
     schema = yaml.safe_load(SCHEMA.read_text())
     cfg = default_config()
     for section, values in cfg.items():
-        if section == "variants":  # a mapping of names, its default the default ensemble
-            assert values == schema["properties"]["variants"]["default"]
+        if section in ("variants", "sea_states"):  # a mapping of names, a list: the default ensemble, sea states
+            assert values == schema["properties"][section]["default"]
             continue
         props = schema["properties"][section].get("properties", {})
         for key, value in values.items():

@@ -182,3 +182,16 @@ def test_sea_state_figures(default_sea):
     assert len(files) == 3 and all(sid in f for f in files)
     for f in files:
         assert (pipe.root / f).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", f
+
+
+def test_summary_lists_the_sea_state(default_sea):
+    """The run's summary gets a line per sea state, under 100 columns, with its whipping factors."""
+    from twostep.stages.summary import sea_state_lines
+
+    pipe, sid = default_sea
+    st = table(pipe, "sea_statistics", sid)
+    lines = sea_state_lines(pipe.cfg["sea_states"], {sid: st}, {sid: table(pipe, "sea_slam_rates", sid)})
+    assert max(map(len, lines)) <= 100
+    row = next(line for line in lines if line.startswith(f"| {sid}"))
+    i = list(st["item"]).index("VBM5")
+    assert f"{st['whipping_factor_sag'][i]:.2f}" in row and f"{st['max_two_step_sag'][i] / 1e6:.3f}" in row

@@ -587,3 +587,182 @@ def test_s175_peak_force_and_vbm_do_not_depend_on_the_impact_table_spacing(tmp_p
             out[n, c] = [ev["peak_force_kn_m"].max(), *(items[k] for k in ("VBM5", "VBM5_hogging", "VBM5_sagging"))]
     for c in cases:
         np.testing.assert_allclose(out[160, c], out[80, c], rtol=0.03, err_msg=c)
+
+
+# ------------------------------------------------------------------------------ the definition, sample by sample
+# strip_slamming computes the events of its definition without the fine grid of the whole record
+# (closed-form sums over the steps whose fine samples share a regime). The reference below is that
+# definition read literally: every fine sample interpolated, the regimes as runs of fine samples, each
+# pulse closed at the interpolated crossings, its impulse by the trapezoidal rule over its samples.
+def _ref_runs(mask):
+    m = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    edges = np.flatnonzero(np.diff(m))
+    return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2])]
+
+
+def _ref_cross(t, y, i, level):
+    y0, y1 = y[i - 1], y[i]
+    w = (level - y0) / (y1 - y0) if y1 != y0 else 1.0
+    return t[i - 1] + w * (t[i] - t[i - 1]), w
+
+
+def _ref_boundary(t, d, v, i_out, i_in, levels):
+    best = None
+    for y, lev in [(v, 0.0)] + [(d, lv) for lv in levels]:
+        y0, y1 = y[i_out] - lev, y[i_in] - lev
+        if y0 == y1 or y0 * y1 > 0:
+            continue
+        w = y0 / (y0 - y1)
+        best = w if best is None or w > best else best
+    if best is None:
+        return None
+    return tuple(y[i_out] + best * (y[i_in] - y[i_out]) for y in (t, d, v))
+
+
+def _ref_pulse(t, d, v, f, active, p, q, force, levels):
+    head_t, head_f, tail_t, tail_f, v0 = [], [], [], [], float(v[p])
+    if p > 0 and not active[p - 1] and (b := _ref_boundary(t, d, v, p - 1, p, levels)) is not None:
+        head_t, head_f, v0 = [b[0]], [float(force(np.array(b[1]), np.array(b[2])))], float(b[2])
+    if q < len(t) - 1 and not active[q + 1] and (b := _ref_boundary(t, d, v, q + 1, q, levels)) is not None:
+        tail_t, tail_f = [b[0]], [float(force(np.array(b[1]), np.array(b[2])))]
+    ts, fs = np.concatenate([head_t, t[p : q + 1], tail_t]), np.concatenate([head_f, f[p : q + 1], tail_f])
+    return float(np.sum(np.diff(ts) * (fs[1:] + fs[:-1]) / 2.0)), float(fs.max()), float(ts[0]), float(ts[-1]), v0
+
+
+def reference_strip_slamming(t_s, d_c, v_c, section, *, bottom_model, momentum_slamming, threshold_velocity_m_s, water_density_kg_m3,
+                             ochi_motter_k0=None, threshold_rate_m_s=None, substeps=slamming.SUBSTEPS):
+    """strip_slamming's definition on the whole fine grid, loop by loop (forces at the samples, event records)."""
+    from functools import partial
+
+    t = np.asarray(t_s, float)
+    tf = np.linspace(t[0], t[-1], (len(t) - 1) * substeps + 1)
+    d, v = np.interp(tf, t, d_c), np.interp(tf, t, v_c)
+    s = v if threshold_rate_m_s is None else np.interp(tf, t, threshold_rate_m_s)
+    bottom_force = partial(slamming._bottom_force, section, model=bottom_model, water_density_kg_m3=water_density_kg_m3,
+                           ochi_motter_k0=ochi_motter_k0)
+    momentum_force = partial(slamming._momentum_force, section)
+    h_b, deck = section.bottom_height_m, section.deck_immersion_m
+    levels = (0.0, h_b, deck)
+    entering = v > 0.0
+    in_bottom = entering & (d > 0.0) & (d < h_b)
+    if bottom_model == "none" and not momentum_slamming:
+        in_bottom[:] = False
+    in_mom = entering & (d > 0.0) & (d >= h_b) & (d < deck) if momentum_slamming else np.zeros(d.shape, bool)
+    f_bot, f_mom = np.zeros_like(d), np.zeros_like(d)
+    f_bot[in_bottom] = bottom_force(d[in_bottom], v[in_bottom])
+    f_mom[in_mom] = momentum_force(d[in_mom], v[in_mom])
+    above = d > deck
+    phases, events = _ref_runs(entering), []
+    for k, (a, b) in enumerate(phases):
+        if not (d[a : b + 1] > 0.0).any():
+            continue
+        cycle_end = phases[k + 1][0] if k + 1 < len(phases) else len(tf)
+        deck_time = 0.0
+        for p, q in _ref_runs(above[a:cycle_end]):
+            p, q = a + p, a + q
+            t0 = _ref_cross(tf, d, p, deck)[0] if p > 0 else tf[p]
+            t1 = _ref_cross(tf, d, q + 1, deck)[0] if q + 1 < len(tf) else tf[q]
+            deck_time += t1 - t0
+        common = dict(strip=section.strip, x_m=section.x_m, deadrise_deg=math.degrees(section.deadrise_rad),
+                      complete=int(a > 0 and b < len(tf) - 1), time_above_deck_s=float(deck_time))
+        for p, q in _ref_runs(in_bottom[a : b + 1]):
+            p, q = a + p, a + q
+            imp, peak, t0, t1, v0 = _ref_pulse(tf, d, v, f_bot, in_bottom, p, q, bottom_force, levels)
+            rate = None
+            if p > 0 and d[p - 1] <= 0.0 < d[p]:
+                w = _ref_cross(tf, d, p, 0.0)[1]
+                rate = float(s[p - 1] + w * (s[p] - s[p - 1]))
+            slam = rate is not None and rate > threshold_velocity_m_s
+            events.append(dict(kind="bottom" if slam else "bottom_entry", t_s=t0, t_start_s=t0, t_end_s=t1, entry_velocity_m_s=v0,
+                               threshold_rate_m_s=float("nan") if rate is None else rate, peak_force_n_m=peak, impulse_n_s_m=imp,
+                               **common))
+        runs = _ref_runs(in_mom[a : b + 1])
+        if runs:
+            pulses = [_ref_pulse(tf, d, v, f_mom, in_mom, a + p, a + q, momentum_force, levels) for p, q in runs]
+            seg = f_mom[a : b + 1]
+            events.append(dict(kind="momentum", t_s=float(tf[a + int(np.argmax(seg))]) if seg.max() > 0 else pulses[0][2],
+                               t_start_s=pulses[0][2], t_end_s=pulses[-1][3], entry_velocity_m_s=pulses[0][4],
+                               threshold_rate_m_s=float("nan"), peak_force_n_m=max(pk[1] for pk in pulses),
+                               impulse_n_s_m=sum(pk[0] for pk in pulses), **common))
+    return f_bot[::substeps], f_mom[::substeps], events
+
+
+def irregular_immersion(draught, *, hours=0.02, dt=0.01, scale=1.0, seed=0, n=40):
+    """A random multi-harmonic relative motion about ``draught`` (periods 5 to 16 s): d, Dd/Dt and a
+    ship-frame rate that differs from it (as the substantial and local rates do)."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(int(hours * 3600 / dt) + 1) * dt
+    w = rng.uniform(2 * np.pi / 16, 2 * np.pi / 5, n)
+    a = scale * rng.rayleigh(1.0, n) / math.sqrt(n) * 6.0
+    ph = rng.uniform(0, 2 * np.pi, n)
+    arg = np.outer(t, w) + ph
+    r = np.cos(arg) @ a
+    rate = -np.sin(arg) @ (a * w)
+    return t, draught - r, -0.9 * rate + 0.05 * np.cos(arg) @ (a * w), -rate  # the last: dd/dt
+
+
+def _tumblehome_section():
+    """A section whose added mass decreases with the immersion over part of the table (negative
+    slopes: no momentum force there) and whose table is not equally spaced."""
+    sections, contours, impact = synthetic_tables(np.array([160.0]), flared_profile(), n_draughts=60, deck_m=DEPTH)
+    d = np.concatenate([np.linspace(0.0, 6.0, 25), np.linspace(6.3, DEPTH, 20)])
+    m = RHO * math.pi * (d / math.tan(math.radians(15.0))) ** 2 / 2 * (1 - 0.25 * np.exp(-(((d - 11.0) / 0.8) ** 2)))
+    return slamming.StripSection.from_strip(
+        Strips.from_columns(columns(sections)), 0, d, m, contours["z_m"], contours["half_breadth_m"],
+        bottom_height_over_draught=0.1, min_deadrise_deg=5.0,
+    )
+
+
+def _assert_same_events(ref, got):
+    assert len(ref) == len(got)
+    for e_ref, e_got in zip(ref, got):
+        assert set(e_ref) == set(e_got) == set(slamming.EVENT_KEYS)
+        for key, x in e_ref.items():
+            y = e_got[key]
+            if isinstance(x, str) or isinstance(x, (int, np.integer)):
+                assert x == y, (key, x, y)
+            elif math.isnan(x):
+                assert math.isnan(y), key
+            else:
+                assert y == pytest.approx(x, rel=1e-12, abs=1e-300), key
+
+
+@pytest.mark.parametrize("model", ["von_karman", "wagner", "ochi_motter", "none"])
+@pytest.mark.parametrize("momentum", [True, False])
+def test_strip_slamming_is_its_definition_sample_by_sample(model, momentum):
+    """The closed-form sums over whole steps give the definition's forces to the bit and its events to
+    1e-12: irregular motions with keel emergence, slow and fast re-entries, deck submergence, on a
+    flared section (equally spaced table) and a tumblehome one (unequal spacing, negative slopes)."""
+    seen = []
+    for section, scale, seed in ((one_section(flared_profile()), 1.0, 1), (one_section(flared_profile()), 1.6, 2),
+                                 (_tumblehome_section(), 1.3, 3)):
+        t, d, dd, rate = irregular_immersion(section.draught_m, scale=scale, seed=seed)
+        assert d.min() < 0 and (scale < 1.5 or d.max() > section.deck_immersion_m)  # emergence; the deck under water
+        kw = dict(bottom_model=model, momentum_slamming=momentum, threshold_velocity_m_s=3.85, water_density_kg_m3=RHO,
+                  ochi_motter_k0=4.0, threshold_rate_m_s=rate)
+        fb_ref, fm_ref, ev_ref = reference_strip_slamming(t, d, dd, section, **kw)
+        fb, fm, ev = slamming.strip_slamming(t, d, dd, section, **kw)
+        assert np.array_equal(fb, fb_ref) and np.array_equal(fm, fm_ref)
+        _assert_same_events(ev_ref, ev)
+        seen += ev_ref
+    kinds = {e["kind"] for e in seen}
+    if model != "none" or momentum:  # every kind of event and the time above the deck are exercised
+        assert kinds == ({"bottom", "bottom_entry", "momentum"} if momentum else {"bottom", "bottom_entry"})
+        assert any(e["time_above_deck_s"] > 0 for e in seen)
+    cols = slamming.strip_slamming(t, d, dd, section, as_columns=True, **kw)[2]
+    assert list(cols) == list(slamming.EVENT_KEYS) and all(len(c) == len(ev) for c in cols.values())
+
+
+def test_strip_slamming_on_a_time_axis_that_linspace_rounds():
+    """A time axis not of the form k dt (an offset start, a step that is not a binary fraction): the
+    fine samples at the nodes are the fine grid's, not the samples, and the results still the definition's."""
+    section = one_section(flared_profile())
+    t, d, dd, rate = irregular_immersion(section.draught_m, hours=0.01, dt=0.0137, seed=5)
+    t = t + 1234.567
+    grid_nodes = np.linspace(t[0], t[-1], (len(t) - 1) * slamming.SUBSTEPS + 1)[:: slamming.SUBSTEPS]
+    assert (grid_nodes != t).any()
+    kw = dict(bottom_model="wagner", momentum_slamming=True, threshold_velocity_m_s=3.85, water_density_kg_m3=RHO)
+    fb_ref, fm_ref, ev_ref = reference_strip_slamming(t, d, dd, section, **kw)
+    fb, fm, ev = slamming.strip_slamming(t, d, dd, section, **kw)
+    assert np.array_equal(fb, fb_ref) and np.array_equal(fm, fm_ref)
+    _assert_same_events(ev_ref, ev)

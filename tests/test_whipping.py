@@ -287,3 +287,134 @@ def test_scaled_stiffness_is_the_response_of_the_beam_with_its_stiffness_scaled(
         assert np.abs(scanned[k] - direct).max() <= 1e-7 * np.abs(direct).max()
     same = whipping.whipping_response(t, load, **base, x_cuts_m=cut, period_s=period)["moment_nm"]
     assert np.abs(scanned[1] - same).max() <= 1e-12 * np.abs(same).max()  # factor 1: the whipping itself
+
+
+# --------------------------------------------------------------------------- long records: recursive filters
+def _piecewise_linear_forces(rng, n, n_modes, *, scale=1.0e6):
+    """Slam-like generalised forces: sparse half-sine pulses and a slow component."""
+    f = np.zeros((n, n_modes))
+    for k in rng.integers(0, n - 40, 60):
+        f[k : k + 25] += scale * rng.uniform(0.2, 1.0, n_modes) * np.sin(np.linspace(0, np.pi, 25))[:, None]
+    return f + 0.1 * scale * np.sin(np.arange(n)[:, None] * rng.uniform(0.001, 0.01, n_modes))
+
+
+def test_filtered_recursion_is_the_block_recursion():
+    """modal_histories by scipy.signal.lfilter (complex first-order sections) against the block recursion
+    of the same first-order hold: rigid, undamped, lightly and heavily damped elastic modes from 0.5 to
+    40 Hz, from rest and from a given state, every output within 1e-10 of its largest; the accelerations
+    alone (coordinates=False, no rigid coordinate computed) are those of the full call to the bit."""
+    rng = np.random.default_rng(11)
+    w = 2 * np.pi * np.array([0.0, 0.0, 0.5, 0.7, 2.3, 12.0, 40.0, 1.1])
+    z = np.array([0.0, 0.0, 0.008117, 0.008117, 0.05, 0.3, 0.02, 0.0])
+    m = rng.uniform(1e7, 1e9, w.size)
+    t = np.arange(20000) * 0.01
+    f = _piecewise_linear_forces(rng, t.size, w.size)
+    y0 = rng.normal(size=(w.size, 2)) * np.array([1e-2, 1e-1])
+    for state in (None, y0):
+        ref = whipping.modal_responses(t, f, omega_rad_s=w, zeta=z, mass_kg=m, initial_state=state)
+        q, qd = whipping.filtered_states(t, f, omega_rad_s=w, zeta=z, mass_kg=m, initial_state=state)
+        qdd = f / m - 2 * z * w * qd - w**2 * q
+        for got, exp in zip((q, qd, qdd), ref):
+            assert np.all(np.abs(got - exp).max(axis=0) <= 1e-10 * np.abs(exp).max(axis=0))
+    full = whipping.modal_histories(t, f, omega_rad_s=w, zeta=z, mass_kg=m, initial_state="rest", method="lfilter")
+    blocks = whipping.modal_histories(t, f, omega_rad_s=w, zeta=z, mass_kg=m, initial_state="rest", method="blocks")
+    only = whipping.modal_histories(t, f, omega_rad_s=w, zeta=z, mass_kg=m, initial_state="rest", method="lfilter",
+                                    coordinates=False)
+    assert only[0] is None and only[1] is None and np.array_equal(only[2], full[2])
+    assert np.all(np.abs(full[2] - blocks[2]).max(axis=0) <= 1e-10 * np.abs(blocks[2]).max(axis=0))
+    assert np.array_equal(full[2][:, :2], f[:, :2] / m[:2])  # a rigid mode's acceleration is Q/M
+
+
+def test_filtered_step_response_of_a_damped_oscillator_is_the_closed_form(monkeypatch):
+    """A force stepped to F0 at t = 0 on a damped mode from rest, integrated by the method 'auto'
+    picks for a record of LFILTER_MIN_SAMPLES samples or more (set low here to keep the test short):
+    q = F0/K [1 - e^(-zeta w t) (cos wd t + zeta w/wd sin wd t)] and
+    q_dot = F0/K (w^2/wd) e^(-zeta w t) sin wd t, within 1e-10 of F0/K."""
+    w, zeta, m, f0 = 2 * np.pi * 0.7, 0.008117, 3.0e8, 2.0e7
+    t = np.arange(60000) * 0.01
+    k, wd = m * w**2, w * np.sqrt(1 - zeta**2)
+    decay = np.exp(-zeta * w * t)
+    kw = dict(omega_rad_s=[w], zeta=[zeta], mass_kg=[m], initial_state="rest")
+    force = np.full((t.size, 1), f0)
+    monkeypatch.setattr(whipping, "LFILTER_MIN_SAMPLES", t.size)
+    q, qd, _ = whipping.modal_histories(t, force, **kw)
+    assert np.abs(q[:, 0] - f0 / k * (1 - decay * (np.cos(wd * t) + zeta * w / wd * np.sin(wd * t)))).max() < 1e-10 * f0 / k
+    assert np.abs(qd[:, 0] - f0 / k * w**2 / wd * decay * np.sin(wd * t)).max() < 1e-10 * f0 / k * w
+    assert np.array_equal(q, whipping.modal_histories(t, force, method="lfilter", **kw)[0])  # 'auto' filtered
+    monkeypatch.setattr(whipping, "LFILTER_MIN_SAMPLES", t.size + 1)
+    assert np.array_equal(whipping.modal_histories(t, force, **kw)[0], whipping.modal_histories(t, force, method="blocks", **kw)[0])
+
+
+def test_second_order_filter_of_the_notes_is_the_recursion():
+    """The real second-order form stated in modal_filters' notes, a = (1, -tr Phi, det Phi) and
+    b = (g1, Phi g1 + g0 + a1 g1, Phi g0 + a1 g0), with lfilter's initial conditions set from the
+    state at t0, reproduces the state recursion (to its rounding, larger than the first-order form's)."""
+    from scipy.signal import lfilter
+
+    rng = np.random.default_rng(5)
+    w, zeta, m, dt = 2 * np.pi * 1.3, 0.02, 1e8, 0.01
+    t = np.arange(5000) * dt
+    f = _piecewise_linear_forces(rng, t.size, 1)[:, 0]
+    y0 = np.array([0.01, -0.05])
+    phi, g0, g1 = whipping.first_order_hold(*whipping._state_space(w, zeta, m), dt)
+    a = np.array([1.0, -np.trace(phi), np.linalg.det(phi)])
+    b = np.stack([g1, phi @ g1 + g0 + a[1] * g1, phi @ g0 + a[1] * g0], axis=1)  # rows: q, q_dot
+    ref = whipping.modal_response(t, f, omega_rad_s=w, zeta=zeta, mass_kg=m, initial_state=y0)
+    y1 = phi @ y0 + g0 * f[0] + g1 * f[1]
+    for i in range(2):
+        zi = [y0[i] - b[i, 0] * f[0], y1[i] - b[i, 0] * f[1] - b[i, 1] * f[0] + a[1] * y0[i]]
+        got = lfilter(b[i], a, f, zi=zi)[0]
+        assert np.abs(got - ref[i]).max() <= 1e-9 * np.abs(ref[i]).max()
+
+
+def test_periodic_state_by_filter_is_the_block_one():
+    t, load, period = _periodic_slams()
+    model = _beam_model(whipping.damping_ratio(0.051))
+    forces = whipping.modal_forces(load, model["shapes"], model["width_m"])
+    kw = dict(omega_rad_s=model["omega_rad_s"], zeta=model["zeta"], mass_kg=model["generalised_mass_kg"], initial_state="periodic",
+              period_s=period)
+    filt = whipping.modal_histories(t, forces, method="lfilter", **kw)
+    blocks = whipping.modal_histories(t, forces, method="blocks", **kw)
+    for got, exp in zip(filt, blocks):
+        assert np.all(np.abs(got - exp).max(axis=0) <= 1e-10 * np.abs(exp).max(axis=0))
+
+
+@pytest.mark.parametrize("initial_state", ["rest", "periodic"])
+def test_whipping_moments_is_whipping_response(initial_state):
+    """The lean chain for long records (loads at the forebody strips only, the moments at a few cuts, the
+    accelerations at a few points) gives whipping_response's moment, shear and accelerations, by the
+    block recursion and by the filters, within 1e-10 of their largest."""
+    t, load, period = _periodic_slams()
+    model = _beam_model(whipping.damping_ratio(0.051))
+    fb = np.array([16, 17, 18, 19])  # strip 16 carries no load: a zero row
+    cuts = np.array([20.0, 50.0, 75.0])
+    keep = np.array([True, True, True, False])  # the moment's modes; the accelerations' are all four
+    points = model["shapes"][:, [0, -1]]
+    ref = whipping.whipping_response(t, load, **model, x_cuts_m=cuts, initial_state=initial_state, period_s=period,
+                                     inertia_modes=keep)
+    ref_acc = ref["q_ddot"] @ points
+    for method in ("blocks", "lfilter"):
+        got = whipping.whipping_moments(t, load[:, fb].T, fb, **model, x_cuts_m=cuts, inertia_modes=keep, point_shapes=points,
+                                        initial_state=initial_state, period_s=period, method=method)
+        for key, exp in (("moment_nm", ref["moment_nm"]), ("shear_n", ref["shear_n"]), ("acceleration_m_s2", ref_acc),
+                         ("q_ddot", ref["q_ddot"])):
+            assert got[key].shape == exp.shape
+            assert np.abs(got[key] - exp).max() <= 1e-10 * np.abs(exp).max(), (method, key)
+    assert np.abs(ref["moment_nm"]).max() > 0
+
+
+def test_whipping_moments_bad_input_is_named():
+    t, load, period = _periodic_slams(n_periods=2)
+    model = _beam_model(0.01)
+    cuts = np.array([50.0])
+    fb = np.array([17, 18, 19])
+    with pytest.raises(ValueError, match=r"forebody_load_n_m: shape \(1300, 3\); expected \(n_fb, nt\) = \(3, 1300\)"):
+        whipping.whipping_moments(t, load[:, fb], fb, **model, x_cuts_m=cuts)
+    with pytest.raises(ValueError, match=r"forebody_strips: \[17, 18, 20\]; expected distinct positions from 0 to 19"):
+        whipping.whipping_moments(t, load[:, fb].T, np.array([17, 18, 20]), **model, x_cuts_m=cuts)
+    with pytest.raises(ValueError, match="point_shapes: shape"):
+        whipping.whipping_moments(t, load[:, fb].T, fb, **model, x_cuts_m=cuts, point_shapes=np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="method = 'fast'"):
+        whipping.whipping_moments(t, load[:, fb].T, fb, **model, x_cuts_m=cuts, method="fast")
+    with pytest.raises(ValueError, match="modal_filters: .* expected omega > 0 and 0 <= zeta < 1"):
+        whipping.modal_filters([4.0], [1.2], [1e7], 0.01)

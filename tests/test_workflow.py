@@ -80,8 +80,9 @@ AFTER_WHIPPING = AFTER_SLAMMING - {"slamming", "plot_slamming"}
 def _affected(*keys: str) -> set[str]:
     """The stages and plots a change of the config ``keys`` reruns by the registry's wiring: those
     that read one of them, then every one that reads a table one of those writes; and ``all``. (The
-    small config has no method variants: no ensemble jobs.)"""
-    jobs = {n: j for n, j in {**STAGES, **PLOTS}.items() if n not in ("ensemble", "plot_ensemble")}
+    small config has no method variants and no sea states: no ensemble and no sea-state jobs.)"""
+    skipped = ("ensemble", "plot_ensemble", "sea_realization", "sea_statistics", "plot_seastates")
+    jobs = {n: j for n, j in {**STAGES, **PLOTS}.items() if n not in skipped}
     hit = {n for n, job in jobs.items() if any(k == r or k.startswith(r + ".") for k in keys for r in job.keys)}
     while True:
         tables = {t for n in hit if n in STAGES for t in STAGES[n].outputs}
@@ -102,7 +103,9 @@ def test_tuning_loop_reruns_only_what_a_change_affects(tmp_path):
     write_config(tmp_path, cfg)
     run_snakemake(tmp_path, "-j2")
     for key, table in io.TABLES.items():
-        if not table_enabled(key, cfg) or key in STAGES["ensemble"].outputs:  # no variants: no ensemble
+        # no variants: no ensemble; no sea states: none of their tables
+        if not table_enabled(key, cfg) or key in STAGES["ensemble"].outputs or "{realization}" in table.path \
+                or "{sea_state}" in table.path:
             continue
         for case in ("wl1.00_h30", "wl1.00_h20"):
             assert (tmp_path / table.path.format(case=case)).exists(), table.path

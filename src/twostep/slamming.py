@@ -370,81 +370,29 @@ class StripSection:
         )
 
 
-def immersion_history(relative_motion_m, relative_velocity_m_s, draught_m, *, swell_up_factor: float = 1.0):
-    """Local draught d = T - c r and its rate -c Dr/Dt [m, m/s]."""
+def immersion_history(relative_motion_m, relative_velocity_m_s, draught_m, *, swell_up_factor: float = 1.0, out=None):
+    """Local draught d = T - c r and its rate -c Dr/Dt [m, m/s] (into the two arrays ``out`` if given)."""
     r = np.asarray(relative_motion_m, float)
     v = np.asarray(relative_velocity_m_s, float)
-    return draught_m - swell_up_factor * r, -swell_up_factor * v
+    if out is None:
+        return draught_m - swell_up_factor * r, -swell_up_factor * v
+    d, dd = out
+    np.multiply(r, swell_up_factor, out=d)
+    np.subtract(draught_m, d, out=d)
+    np.multiply(v, -swell_up_factor, out=dd)
+    return d, dd
 
 
-def _runs(mask: np.ndarray) -> list[tuple[int, int]]:
-    """Inclusive index ranges of the runs of True in ``mask``."""
-    m = np.concatenate([[False], mask, [False]]).astype(np.int8)
-    edges = np.flatnonzero(np.diff(m))
-    return [(int(a), int(b) - 1) for a, b in zip(edges[::2], edges[1::2])]
-
-
-def _cross_time(t, y, i, level):
-    """Time at which y crosses ``level`` between samples i-1 and i (linear)."""
-    y0, y1 = y[i - 1], y[i]
-    w = (level - y0) / (y1 - y0) if y1 != y0 else 1.0
-    return t[i - 1] + w * (t[i] - t[i - 1]), w
-
-
-def _boundary(t, d, v, i_out, i_in, levels):
-    """Instant and state where a force regime starts or ends between the fine samples
-    ``i_out`` (outside the regime) and ``i_in`` (inside): the crossing of d through one of
-    ``levels``, or of the immersion rate through 0, nearest to ``i_in``."""
-    best = None
-    for y, lev in [(v, 0.0)] + [(d, lv) for lv in levels]:
-        y0, y1 = y[i_out] - lev, y[i_in] - lev
-        if y0 == y1 or y0 * y1 > 0:
-            continue
-        w = y0 / (y0 - y1)  # 0 at i_out, 1 at i_in
-        if best is None or w > best:
-            best = w
-    if best is None:
-        return None
-    def lerp(y):
-        return y[i_out] + best * (y[i_in] - y[i_out])
-    return lerp(t), lerp(d), lerp(v)
-
-
-def _pulse(t, d, v, f, active, p, q, force, levels):
-    """Impulse, peak, start, end and the immersion rate at the start of the force ``f`` over the
-    active fine samples p..q.
-
-    The pulse is closed at the exact instants where its regime starts and ends (a level of d
-    or the zero of the immersion rate, linearly interpolated), with the force of the regime
-    evaluated there: the impulse is second-order accurate in the time step even where the
-    force jumps (the end of a bottom phase, the deck, a flat keel).
-    """
-    head_t, head_f, tail_t, tail_f = [], [], [], []
-    v_start = float(v[p])
-    if p > 0 and not active[p - 1]:
-        b = _boundary(t, d, v, p - 1, p, levels)
-        if b is not None:
-            head_t, head_f, v_start = [b[0]], [float(force(np.array(b[1]), np.array(b[2])))], float(b[2])
-    if q < len(t) - 1 and not active[q + 1]:
-        b = _boundary(t, d, v, q + 1, q, levels)
-        if b is not None:
-            tail_t, tail_f = [b[0]], [float(force(np.array(b[1]), np.array(b[2])))]
-    # one array each (the same values in the same order as the samples, closed at both ends)
-    ts = np.concatenate([head_t, t[p : q + 1], tail_t])
-    fs = np.concatenate([head_f, f[p : q + 1], tail_f])
-    return float(np.trapezoid(fs, ts)), float(fs.max()), float(ts[0]), float(ts[-1]), v_start
-
-
-def _time_in(t, d, inside, a, b, level):
-    """Time spent with ``inside`` (d above ``level``) over the fine samples a..b-1, the ends of
-    each run placed at the interpolated crossings of ``level``."""
-    total = 0.0
-    for p, q in _runs(inside[a:b]):
-        p, q = a + p, a + q
-        t0 = _cross_time(t, d, p, level)[0] if p > 0 else t[p]
-        t1 = _cross_time(t, d, q + 1, level)[0] if q + 1 < len(t) else t[q]
-        total += t1 - t0
-    return float(total)
+def _momentum_table(section: StripSection):
+    """The slope of the strip's m_inf table as :func:`_momentum_force` interpolates it: the secants
+    ``slope`` at the interval midpoints ``mid``, and the gradient ``grad`` of the interpolant on each
+    of its len(mid) + 1 pieces (zero on the two held ends) [kg/m^2, m, kg/m^3]."""
+    d_tab, m_tab = section.table_draught_m, section.table_m_inf_kg_m
+    slope = np.diff(m_tab) / np.diff(d_tab)
+    mid = 0.5 * (d_tab[1:] + d_tab[:-1])
+    grad = np.zeros(mid.size + 1)
+    grad[1:-1] = np.diff(slope) / np.diff(mid)
+    return mid, slope, grad
 
 
 def _momentum_force(section: StripSection, immersion_m, immersion_rate_m_s):
@@ -488,78 +436,559 @@ def _bottom_force(section: StripSection, immersion_m, immersion_rate_m_s, *, mod
                                               water_density_kg_m3=water_density_kg_m3))
 
 
+# ------------------------------------------------------------------------------ one strip
+#: Relative margin on the bound of the force over a step in closed form (the largest value of its
+#: cubic inside the step, or the largest slope times the largest rate squared across a midpoint of
+#: the table: exact bounds of the fine samples' forces but for their rounding, 1e-16, which the
+#: margin covers): a step whose bound, so raised, stays below a pulse's largest known force cannot
+#: hold its peak and is not evaluated fine sample by fine sample.
+_BOUND_MARGIN = 1e-9
+
+#: A node within about this fraction of the scale of the values (1 m + the largest |d| and level,
+#: or 1 m/s + the largest |rate|, over a block of samples) of a level counts as lying on it: the
+#: fine samples of its steps are evaluated one by one, so that no rounding of the interpolation
+#: (1e-16 of the scale) can put a fine sample across a level that its nodes do not cross.
+_LEVEL_TOLERANCE = 1e-9
+
+
+class _FineGrid:
+    """The fine time grid of :func:`strip_slamming`, ``np.linspace(t[0], t[-1], (n - 1) substeps + 1)``,
+    and the linear interpolation of the samples on it, evaluated at any fine indices J (the sample k
+    is the fine index k substeps) to the bit of the whole grid's."""
+
+    def __init__(self, t: np.ndarray, substeps: int):
+        self.t, self.sub = t, int(substeps)
+        self.n = (len(t) - 1) * self.sub + 1
+        self.step = (t[-1] - t[0]) / (self.n - 1)  # as numpy's linspace: J * step + start, the last one stop
+        # the fine samples at the nodes: the samples' times but where linspace rounds elsewhere
+        tn = self.times(self.sub * np.arange(len(t)))
+        self.off_nodes = np.flatnonzero(tn != t)
+        self.h = np.diff(tn)  # the steps between the nodes' fine samples [s]
+
+    def times(self, j) -> np.ndarray:
+        j = np.asarray(j)
+        x = j.astype(float) * self.step + self.t[0]
+        return np.where(j == self.n - 1, self.t[-1], x)
+
+    def values(self, j, y) -> np.ndarray:
+        """``np.interp(times(j), t, y)``, its arithmetic on the step of each fine sample: the sample
+        interval is known from J, where numpy's search for it costs a cache miss per level of
+        bisection in a long record when the J are far apart."""
+        t = self.t
+        j = np.asarray(j)
+        x = self.times(j)
+        k = np.minimum(j // self.sub, t.size - 2)
+        k -= x < t[k]  # a node's time rounded below its sample's: the step before (as numpy finds it)
+        t0, y0 = t[k], y[k]
+        out = (y[k + 1] - y0) / (t[k + 1] - t0) * (x - t0) + y0
+        out = np.where(x == t0, y0, out)
+        return np.where(x == t[-1], y[-1], out)
+
+
 @dataclass
+class _Runs:
+    """Runs of a condition on the fine grid: first and last fine index of each (inclusive)."""
+
+    p: np.ndarray
+    q: np.ndarray
+
+
+def _fine_runs(node: np.ndarray, rows: np.ndarray, fine: np.ndarray, sub: int, n_fine: int) -> _Runs:
+    """The runs of a condition on the fine grid from its value at the nodes (n,) and at every fine
+    sample (n_rows, sub + 1) of the steps ``rows``: it changes only within those steps."""
+    ch = fine[:, 1:] != fine[:, :-1]
+    r, j = np.nonzero(ch)  # in the order of the steps, then of their fine samples
+    at = sub * rows[r] + j + 1
+    rise = fine[r, j + 1]
+    p, q = at[rise], at[~rise] - 1
+    if node.size and node[0]:
+        p = np.concatenate([[0], p])
+    if node.size and node[-1]:
+        q = np.concatenate([q, [n_fine - 1]])
+    if p.size != q.size or np.any(q < p):
+        raise AssertionError("slamming: inconsistent runs on the fine grid")  # cannot happen: the nodes are fine samples
+    return _Runs(p.astype(np.int64), q.astype(np.int64))
+
+
+def _cubic_sums(a0, a1, v0, dv, moments):
+    """sum_j w_j (a0 + a1 u_j)(v0 + dv u_j)^2 with the weighted power sums ``moments`` (4, ...) of u_j."""
+    return (a0 * v0 * v0 * moments[0] + (a1 * v0 * v0 + 2.0 * a0 * v0 * dv) * moments[1]
+            + (2.0 * a1 * v0 * dv + a0 * dv * dv) * moments[2] + a1 * dv * dv * moments[3])
+
+
+def _interior_peak(a0, a1, v0, v1):
+    """The largest value of f(u) = a(u) v(u)^2, a and v linear from (a0, v0) at u = 0 to (a1, v1) at
+    u = 1 (v > 0), inside 0 < u < 1, or -inf where f has no stationary point there (its largest
+    is then at u = 0 or 1): f' = v (a' v + 2 a v') vanishes at u = -(a' v0 + 2 a0 v') / (3 a' v')."""
+    da, dv = a1 - a0, v1 - v0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        u = -(da * v0 + 2.0 * a0 * dv) / (3.0 * da * dv)
+        inside = (u > 0.0) & (u < 1.0)
+        vu = v0 + dv * u
+        return np.where(inside, (a0 + da * u) * vu * vu, -np.inf)
+
+
+def _end_value_sums(s0, s1, v0, v1, w1, w3):
+    """sum_j w_j S(u_j) v(u_j)^2 for S and v linear from (s0, v0) at u = 0 to (s1, v1) at u = 1, in the
+    basis (1 - u)^(3 - i) u^i with the sums ``w1`` = sum w (1 - u)^2 u and ``w3`` = sum w u^3 of
+    weights symmetric in u and 1 - u (every term is >= 0 where S, v >= 0: no cancellation)."""
+    a, b = v0 * v0, v1 * v1
+    return w3 * (s0 * a + s1 * b) + w1 * (s0 * v1 * (2.0 * v0 + v1) + s1 * v0 * (v0 + 2.0 * v1))
+
+
+class _StripModel:
+    """The force laws of one strip on the fine grid of :func:`strip_slamming`.
+
+    For the steps where the conditions of a regime hold at every fine sample, the trapezoidal
+    sum of its force over the fine samples is a closed form: with u = j/substeps the position in
+    the step, d and the rate are linear in u, so the wedge force :math:`K d \\dot d^2` and the
+    momentum force :math:`S(d)\\,\\dot d^2` (S the interpolated slope of the m_inf table, linear
+    in d between the table's midpoints) are cubics in u on at most two pieces, and
+    :math:`\\sum_j w_j u_j^m` are constants. Every other step is evaluated fine sample by fine
+    sample, as the definition reads.
+    """
+
+    def __init__(self, section: StripSection, *, bottom_model, momentum_slamming, water_density_kg_m3, ochi_motter_k0, sub):
+        self.section = section
+        self.h_b, self.deck = section.bottom_height_m, section.deck_immersion_m
+        self.levels = (0.0, self.h_b, self.deck)
+        self.no_bottom = bottom_model == "none" and not momentum_slamming
+        self.momentum = bool(momentum_slamming)
+        self.bottom_force = partial(_bottom_force, section, model=bottom_model, water_density_kg_m3=water_density_kg_m3,
+                                    ochi_motter_k0=ochi_motter_k0)
+        self.momentum_force = partial(_momentum_force, section)
+        # the wedge force is K d rate^2 (wedge_impact_force); the other bottom laws have no closed form here
+        self.wedge = None
+        if bottom_model in WEDGE_FACTOR:
+            cot = 1.0 / math.tan(section.deadrise_rad)
+            self.wedge = WEDGE_FACTOR[bottom_model] * water_density_kg_m3 * cot * cot
+        self.mid, self.slope, self.grad = _momentum_table(section)
+        gaps = np.diff(self.mid)
+        self.spacing = float(gaps.mean()) if gaps.size and np.ptp(gaps) <= 1e-9 * gaps.mean() else 0.0
+        u = np.arange(sub + 1) / sub
+        w = np.ones(sub + 1)
+        w[0] = w[-1] = 0.5
+        powers = w[None, :] * u[None, :] ** np.arange(4)[:, None]  # (4, sub + 1)
+        self.partial_moments = np.concatenate([np.zeros((4, 1)), np.cumsum(powers, axis=1)], axis=1)  # sums over j < i
+        self.w1, self.w3 = float(np.sum(w * (1 - u) ** 2 * u)), float(np.sum(w * u**3))
+        self.u = u
+
+    def pieces(self, d):
+        """The piece of the slope interpolant holding each d: the number of midpoints <= d (as
+        ``searchsorted(mid, d, "right")``; within rounding of a midpoint either piece gives the same
+        slope), by division where the table's immersions are equally spaced."""
+        mid = self.mid
+        if self.spacing:
+            g = np.floor((d - mid[0]) * (1.0 / self.spacing))
+            np.clip(g + 1.0, 0.0, mid.size, out=g)
+            return g.astype(np.int64)
+        g = np.floor(np.interp(d, mid, np.arange(mid.size, dtype=float))).astype(np.int64) + 1
+        g[d < mid[0]] = 0
+        return g
+
+    def conditions(self, d, v, *, above=True):
+        """entering, bottom, momentum and (with ``above``) above-deck conditions (bool arrays of the shape of d)."""
+        entering = v > 0.0
+        wet = entering & (d > 0.0)
+        bottom = np.zeros(d.shape, bool) if self.no_bottom else wet & (d < self.h_b)
+        momentum = wet & (d >= self.h_b) & (d < self.deck) if self.momentum else np.zeros(d.shape, bool)
+        return (entering, bottom, momentum, d > self.deck) if above else (entering, bottom, momentum)
+
+    def forces(self, d, v, bottom, momentum):
+        fb, fm = np.zeros(d.shape), np.zeros(d.shape)
+        fb[bottom] = self.bottom_force(d[bottom], v[bottom])
+        fm[momentum] = self.momentum_force(d[momentum], v[momentum])
+        return fb, fm
+
+    # closed forms over whole steps
+    def wedge_steps(self, d0, d1, v0, v1):
+        """Trapezoidal sums (without the step) and bounds of the wedge force over steps within the bottom regime."""
+        k = self.wedge
+        sums = k * _end_value_sums(d0, d1, v0, v1, self.w1, self.w3)
+        return sums, k * np.maximum(d0, d1) * np.maximum(v0, v1) ** 2
+
+    def peak_bound(self, kind, d0, d1, v0, v1):
+        """The largest force inside steps with one piece of the force law (of the regime ``kind``, "b"
+        or "m"), from their nodes' immersions and rates, or -inf where it is at a node."""
+        if kind == "b":
+            return self.wedge * _interior_peak(d0, d1, v0, v1)
+        return _interior_peak(np.interp(d0, self.mid, self.slope), np.interp(d1, self.mid, self.slope), v0, v1)
+
+    def momentum_steps(self, d0, d1, v0, v1, s0, s1, g0, g1):
+        """Trapezoidal sums (without the step) and bounds of the momentum force over steps with the
+        immersions d0, d1, rates v0, v1, table slopes s0, s1 and table pieces g0, g1 at their nodes
+        (the largest slope times the largest rate squared), which of them have it in closed form (at
+        most one midpoint of the table crossed and a slope >= 0 at the nodes and the midpoint, so
+        that max(S, 0) = S throughout) and which cross a midpoint."""
+        sub = self.u.size - 1
+        cross = g0 != g1
+        ok = (np.abs(g1 - g0) <= 1) & (s0 >= 0.0) & (s1 >= 0.0)
+        full = self.partial_moments[:, -1][:, None]
+        sums = _end_value_sums(s0, s1, v0, v1, self.w1, self.w3)
+        c = np.flatnonzero(cross & ok)
+        if c.size:
+            dv, dd = v1[c] - v0[c], d1[c] - d0[c]
+            gc0, gc1 = g0[c], g1[c]
+            sb = self.slope[np.minimum(gc0, gc1)]  # the slope at the midpoint crossed
+            u_star = (self.mid[np.minimum(gc0, gc1)] - d0[c]) / dd
+            j_star = np.clip(np.ceil(u_star * sub), 0, sub + 1).astype(int)  # fine samples before the midpoint
+            before = self.partial_moments[:, j_star]
+            ga, gb = self.grad[gc0] * dd, self.grad[gc1] * dd
+            sums[c] = (_cubic_sums(s0[c], ga, v0[c], dv, before)
+                       + _cubic_sums(s1[c] - gb, gb, v0[c], dv, full - before))
+            ok[c] &= sb >= 0.0
+        top_s = np.maximum(s0, s1)
+        if c.size:
+            top_s[c] = np.maximum(top_s[c], sb)
+        return ok, sums, top_s * np.maximum(v0, v1) ** 2, cross
+
+
+def _exact_bound(grid: _FineGrid, model: _StripModel, kind: str, d_c, v_c, steps) -> np.ndarray:
+    """:meth:`_StripModel.peak_bound` of the closed-form ``steps`` of a regime, from their nodes' fine samples."""
+    j0, j1 = grid.sub * steps, grid.sub * (steps + 1)
+    return model.peak_bound(kind, grid.values(j0, d_c), grid.values(j1, d_c), grid.values(j0, v_c), grid.values(j1, v_c))
+
+
+def _boundaries(grid: _FineGrid, j_out, j_in, d_c, v_c, levels):
+    """Where regimes start or end, for arrays of fine-sample pairs: whether a regime starts or ends
+    between ``j_out`` (outside it) and ``j_in`` (inside) at a crossing of a level by d or of 0 by
+    the rate, and the instant, immersion and rate there (the crossing nearest to ``j_in``),
+    interpolated linearly between the two."""
+    t_out, t_in = grid.times(j_out), grid.times(j_in)
+    d_out, d_in = grid.values(j_out, d_c), grid.values(j_in, d_c)
+    v_out, v_in = grid.values(j_out, v_c), grid.values(j_in, v_c)
+    best = np.full(np.shape(t_out), -np.inf)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for y_out, y_in, lev in [(v_out, v_in, 0.0)] + [(d_out, d_in, lv) for lv in levels]:
+            y0, y1 = y_out - lev, y_in - lev
+            ok = (y0 != y1) & ~(y0 * y1 > 0)
+            best = np.where(ok, np.maximum(best, y0 / (y0 - y1)), best)
+    found = np.isfinite(best)
+    w = np.where(found, best, 0.0)
+    return found, t_out + w * (t_in - t_out), d_out + w * (d_in - d_out), v_out + w * (v_in - v_out)
+
+
+def _reduce_runs(values: np.ndarray, lo: np.ndarray, hi: np.ndarray, ufunc) -> np.ndarray:
+    """``ufunc.reduce(values[lo_i:hi_i])`` for the non-empty, increasing and disjoint ranges of steps
+    of the runs; ``values`` holds one more element than there are steps (any value)."""
+    if lo.size == 0:
+        return np.zeros(0)
+    idx = np.empty(2 * lo.size, np.int64)
+    idx[0::2], idx[1::2] = lo, hi
+    return ufunc.reduceat(values, idx)[0::2]
+
+
+def _ranges(lo: np.ndarray, hi: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The concatenation of arange(lo_i, hi_i) over i, and the i of each element."""
+    n = np.maximum(hi - lo, 0)
+    owner = np.repeat(np.arange(lo.size), n)
+    if owner.size == 0:
+        return np.zeros(0, np.int64), owner
+    first = np.cumsum(n) - n
+    return lo[owner] + (np.arange(owner.size) - first[owner]), owner
+
+
 class _Regime:
-    """One force regime of a strip on the fine grid: its force, where it acts, and the force law."""
+    """One force regime (bottom or momentum) of a strip over the steps of the record: the force at the
+    nodes; per step the trapezoidal sum of the force over its fine samples in the regime and the
+    largest force known at them (exact for the steps evaluated sample by sample, with its fine
+    sample, else the larger node value); the steps in closed form with a bound of their force."""
 
-    f: np.ndarray
-    active: np.ndarray
-    force: object  # force(immersion, rate) [N/m]
+    def __init__(self, force, node_f: np.ndarray, work: dict | None = None):
+        """``node_f`` (n,) is filled by blocks of steps; ``work`` holds arrays of earlier strips of the
+        same record to reuse (a fresh 10^6-sample array costs its page faults)."""
+        n = node_f.size
+        self.force, self.node_f = force, node_f
+        node_f.fill(0.0)
+        work = {} if work is None else work
+        if "sums" not in work or work["sums"].size != n:
+            work.update(sums=np.empty(n), top=np.empty(n), top_at=np.empty(n - 1, np.int16))
+        self.sums = work["sums"]  # one per step and a pad (for reduceat)
+        self.sums.fill(0.0)
+        self.top = work["top"]  # the larger node force of every step (set by blocks of steps), and a pad
+        self.top[-1] = -np.inf
+        self.top_at = work["top_at"]  # fine sample of the largest, where evaluated
+        self.top_at.fill(-1)
+        self.closed, self.bound, self.cross, self.exact = np.zeros(0, np.int64), np.zeros(0), np.zeros(0, bool), None
+        self.fine_rows = np.zeros(0, np.int64)
 
+    def set_closed(self, steps, bound, cross, exact):
+        """The steps in closed form, a bound of their force (the largest factor times the largest rate
+        squared), whether they cross a midpoint of the table, and ``exact(steps)``: the largest
+        force inside those that do not (-inf where it is at a node)."""
+        self.closed, self.bound, self.cross, self.exact = steps, bound * (1.0 + _BOUND_MARGIN), cross, exact
 
-def _reentry_rate(t, d, s, p):
-    """The threshold rate at the keel's re-entry just before the fine sample p, or None if the
-    bottom pulse starting at p does not start with a re-entry (d crossing 0 upwards)."""
-    if p == 0 or not (d[p - 1] <= 0.0 < d[p]):
-        return None
-    _, w = _cross_time(t, d, p, 0.0)
-    return float(s[p - 1] + w * (s[p] - s[p - 1]))
+    def set_fine(self, steps, f, active, h):
+        """The steps evaluated at every fine sample: forces ``f`` and regime ``active`` (n, substeps + 1),
+        segment lengths ``h`` (n, substeps)."""
+        self.fine_rows = steps
+        both = active[:, 1:] & active[:, :-1]
+        self.sums[steps] = np.sum(np.where(both, h * (f[:, 1:] + f[:, :-1]) / 2.0, 0.0), axis=1)
+        self.set_top(steps, np.where(active, f, -np.inf))
 
-
-def _bottom_events(t, d, v, s, bottom: _Regime, a: int, b: int, levels, common: dict, *, threshold_velocity_m_s: float):
-    """The bottom-region pulses of the entry phase over the fine samples a..b: a ``bottom`` event (a
-    slam) where the emerged keel re-enters faster than the threshold, else ``bottom_entry``."""
-    events = []
-    for p, q in _runs(bottom.active[a : b + 1]):
-        p, q = a + p, a + q
-        imp, peak, t0, t1, v0 = _pulse(t, d, v, bottom.f, bottom.active, p, q, bottom.force, levels)
-        rate = _reentry_rate(t, d, s, p)
-        slam = rate is not None and rate > threshold_velocity_m_s
-        events.append(dict(
-            kind="bottom" if slam else "bottom_entry", t_s=t0, t_start_s=t0, t_end_s=t1, entry_velocity_m_s=v0,
-            threshold_rate_m_s=float("nan") if rate is None else rate, peak_force_n_m=peak, impulse_n_s_m=imp, **common,
-        ))
-    return events
-
-
-def _momentum_event(t, d, v, mom: _Regime, a: int, b: int, levels, common: dict) -> dict | None:
-    """The momentum event of the entry phase over the fine samples a..b (None if it has no momentum pulse)."""
-    imp, peak, t_start, t_end, v_start = 0.0, 0.0, None, None, None
-    for p, q in _runs(mom.active[a : b + 1]):
-        i_, pk_, t0_, t1_, v0_ = _pulse(t, d, v, mom.f, mom.active, a + p, a + q, mom.force, levels)
-        imp, peak = imp + i_, max(peak, pk_)
-        if t_start is None:
-            t_start, v_start = t0_, v0_
-        t_end = t1_
-    if t_start is None:
-        return None
-    seg = mom.f[a : b + 1]
-    return dict(
-        kind="momentum", t_s=float(t[a + int(np.argmax(seg))]) if seg.max() > 0 else t_start, t_start_s=t_start,
-        t_end_s=t_end, entry_velocity_m_s=v_start, threshold_rate_m_s=float("nan"), peak_force_n_m=peak,
-        impulse_n_s_m=imp, **common,
-    )
+    def set_top(self, steps, masked):
+        self.top[steps] = masked.max(axis=1)
+        self.top_at[steps] = masked.argmax(axis=1)
 
 
-def _strip_events(section: StripSection, t, d, v, s, phases, bottom: _Regime, mom: _Regime, *, threshold_velocity_m_s: float):
-    """The slam events of one strip (the records of :func:`strip_slamming`)."""
-    deck = section.deck_immersion_m
-    levels = (0.0, section.bottom_height_m, deck)
-    above = d > deck
-    events = []
-    for k, (a, b) in enumerate(phases):
-        if not (d[a : b + 1] > 0.0).any():
-            continue
-        cycle_end = phases[k + 1][0] if k + 1 < len(phases) else len(t)
-        common = dict(
-            strip=section.strip, x_m=section.x_m, deadrise_deg=math.degrees(section.deadrise_rad),
-            complete=int(a > 0 and b < len(t) - 1), time_above_deck_s=_time_in(t, d, above, a, cycle_end, deck),
-        )
-        events += _bottom_events(t, d, v, s, bottom, a, b, levels, common, threshold_velocity_m_s=threshold_velocity_m_s)
-        ev = _momentum_event(t, d, v, mom, a, b, levels, common)
-        if ev is not None:
-            events.append(ev)
-    return events
+def _pulses(grid: _FineGrid, runs: _Runs, reg: _Regime, d_c, v_c, levels, refine, *, where_max: bool) -> dict:
+    """Impulse, peak, start, end and start rate of every run of a regime (the pulses of
+    :func:`strip_slamming`'s definition), the largest force at its fine samples and (``where_max``)
+    the fine index of its first occurrence."""
+    sub, p, q = grid.sub, runs.p, runs.q
+    n_steps = grid.t.size - 1
+    t_p, t_q = grid.times(p), grid.times(q)
+    d_p, d_q = grid.values(p, d_c), grid.values(q, d_c)
+    v_p, v_q = grid.values(p, v_c), grid.values(q, v_c)
+    f_p, f_q = reg.force(d_p, v_p), reg.force(d_q, v_q)
+    head, tb, db, vb = _boundaries(grid, np.maximum(p - 1, 0), p, d_c, v_c, levels)
+    head &= p > 0
+    f_head = np.where(head, reg.force(db, vb), 0.0)
+    tail, te, de, ve = _boundaries(grid, np.minimum(q + 1, grid.n - 1), q, d_c, v_c, levels)
+    tail &= q < grid.n - 1
+    f_tail = np.where(tail, reg.force(de, ve), 0.0)
+    # the steps holding the run's fine samples; no other run's samples are in them
+    lo, hi = np.minimum(p // sub, n_steps - 1), np.minimum(q // sub, n_steps - 1) + 1
+    impulse = (_reduce_runs(reg.sums, lo, hi, np.add) + np.where(head, 0.5 * (t_p - tb) * (f_head + f_p), 0.0)
+               + np.where(tail, 0.5 * (te - t_q) * (f_q + f_tail), 0.0))
+    # the largest force at the fine samples: refine the closed-form steps whose bound reaches the largest known
+    known = _reduce_runs(reg.top, lo, hi, np.maximum)
+    # every closed step lies in a run (its two nodes are in the regime): the runs of the closed steps
+    run = np.repeat(np.arange(p.size), np.searchsorted(reg.closed, hi) - np.searchsorted(reg.closed, lo))
+    doubt = np.flatnonzero(reg.bound >= known[run])
+    one = np.flatnonzero(~reg.cross[doubt])  # the bound of a step on one piece of the law: the cubic's largest
+    if one.size:
+        keep = np.ones(doubt.size, bool)
+        keep[one] = reg.exact(reg.closed[doubt[one]]) * (1.0 + _BOUND_MARGIN) >= known[run[doubt[one]]]
+        doubt = doubt[keep]
+    best = known.copy()
+    if doubt.size:
+        steps = reg.closed[doubt]
+        reg.set_top(steps, refine(steps))
+        np.maximum.at(best, run[doubt], reg.top[steps])
+    out = dict(impulse=impulse, peak=np.maximum(best, np.maximum(f_head, f_tail)), fine_max=best,
+               t0=np.where(head, tb, t_p), t1=np.where(tail, te, t_q), v0=np.where(head, vb, v_p))
+    if where_max and p.size == 0:
+        out["at_max"] = np.zeros(0, np.int64)
+    elif where_max:
+        # every step of a run is a closed one or one evaluated at every fine sample: the first of each
+        # run holding its largest, among the closed steps and among the others
+        rows = reg.fine_rows
+        row_run = np.searchsorted(lo, rows, side="right") - 1
+        inside = (row_run >= 0) & (rows < hi[np.maximum(row_run, 0)])
+        rows, row_run = rows[inside], row_run[inside]
+        hit_c, hit_r = reg.top[reg.closed] == best[run], reg.top[rows] == best[row_run]
+        cand, cand_run = np.concatenate([reg.closed[hit_c], rows[hit_r]]), np.concatenate([run[hit_c], row_run[hit_r]])
+        k = np.full(p.size, np.iinfo(np.int64).max)
+        np.minimum.at(k, cand_run, cand)
+        at = reg.top_at[k].astype(np.int64)
+        node = at < 0  # a closed-form step: its largest known is a node's
+        at[node] = np.where(reg.node_f[k[node]] >= reg.node_f[k[node] + 1], 0, sub)
+        out["at_max"] = sub * k + at
+    return out
+
+
+#: Samples per block of the per-step arithmetic of :func:`strip_slamming`: blocks of a few 10^4
+#: doubles stay in the processor's cache between the operations (measured 1.5 to 2 times faster
+#: than whole 10^6-sample arrays), and the loop over blocks costs little.
+_CHUNK = 1 << 15
+
+
+def _chunk_steps(model: _StripModel, grid: _FineGrid, c0, c1, d_c, v_c, regimes, fine_steps, closed):
+    """The steps c0 .. c1 - 1 of a strip from their nodes c0 .. c1: the forces at the nodes and the
+    largest known force of every step (into the ``regimes``' ``node_f`` and ``top``), the steps in
+    closed form (their sums into ``sums``, steps and bounds into ``closed``) and those to evaluate at
+    every fine sample (``fine_steps``)."""
+    sub = grid.sub
+    dn, vn = d_c[c0 : c1 + 1], v_c[c0 : c1 + 1]
+    o0, o1 = np.searchsorted(grid.off_nodes, [c0, c1 + 1])
+    if o1 > o0:  # nodes whose fine sample's time linspace rounds away from the sample's
+        off = grid.off_nodes[o0:o1]
+        dn, vn = dn.copy(), vn.copy()
+        dn[off - c0], vn[off - c0] = grid.values(sub * off, d_c), grid.values(sub * off, v_c)
+    h = grid.h[c0:c1]
+    bottom_reg, mom_reg = regimes
+    fb_n, fm_n = bottom_reg.node_f[c0 : c1 + 1], mom_reg.node_f[c0 : c1 + 1]
+    bottom_sums, mom_sums = bottom_reg.sums, mom_reg.sums
+    entering, bottom, momentum = model.conditions(dn, vn, above=False)
+    # steps whose fine samples may not all share the conditions of their nodes: a level crossed by d or
+    # by the rate between the nodes, or touched at one (y0 y1 <= tau flags |y0| <= _LEVEL_TOLERANCE s
+    # for |y1| <= s, s the scale of the values)
+    scale_v = 1.0 + max(-vn.min(), vn.max())
+    mixed = vn[:-1] * vn[1:] <= _LEVEL_TOLERANCE * scale_v * scale_v
+    scale_d = 1.0 + max(-dn.min(), dn.max()) + max(abs(lv) for lv in model.levels)
+    tau_d = _LEVEL_TOLERANCE * scale_d * scale_d
+    for lv in model.levels:
+        y = dn - lv
+        mixed |= y[:-1] * y[1:] <= tau_d
+    fine_steps.append(c0 + np.flatnonzero(mixed))
+    # the bottom regime: its nodes, and its steps in closed form (wedge laws) or at every fine sample
+    ib = np.flatnonzero(bottom)
+    if ib.size:
+        fb_n[ib] = model.bottom_force(dn[ib], vn[ib])
+        in_b = ib[:-1][(ib[1:] == ib[:-1] + 1)]
+        in_b = in_b[~mixed[in_b]]
+        if in_b.size and model.wedge is not None:
+            sums, bound = model.wedge_steps(dn[in_b], dn[in_b + 1], vn[in_b], vn[in_b + 1])
+            bottom_sums[c0 + in_b] = h[in_b] / sub * sums
+            closed["b"][0].append(c0 + in_b)
+            closed["b"][1].append(bound)
+            closed["b"][2].append(np.zeros(in_b.size, bool))
+        elif in_b.size:
+            fine_steps.append(c0 + in_b)
+    # the momentum regime, the same (the slope of the table at its nodes once)
+    im = np.flatnonzero(momentum)
+    if im.size:
+        dm, vm = dn[im], vn[im]
+        sm = np.interp(dm, model.mid, model.slope)
+        fm_n[im] = momentum_impact_force(sm, vm)  # _momentum_force, with the slope computed once
+    if im.size > 1:
+        pair = im[1:] == im[:-1] + 1  # the step from node im[i] has both nodes in the regime
+        pair &= ~mixed[im[:-1]]
+        gm = model.pieces(dm)
+        ok, sums, bound, cross = model.momentum_steps(dm[:-1], dm[1:], vm[:-1], vm[1:], sm[:-1], sm[1:], gm[:-1], gm[1:])
+        ok &= pair
+        sel = im[:-1][ok]
+        mom_sums[c0 + sel] = h[sel] / sub * sums[ok]
+        closed["m"][0].append(c0 + sel)
+        closed["m"][1].append(bound[ok])
+        closed["m"][2].append(cross[ok])
+        fine_steps.append(c0 + im[:-1][pair & ~ok])
+    for reg, f in ((bottom_reg, fb_n), (mom_reg, fm_n)):
+        np.maximum(f[:-1], f[1:], out=reg.top[c0:c1])
+
+
+def _strip_records(t, d_c, v_c, s_c, section: StripSection, *, bottom_model, momentum_slamming, threshold_velocity_m_s,
+                   water_density_kg_m3, ochi_motter_k0, substeps, out=None, grid: _FineGrid | None = None,
+                   work: dict | None = None):
+    """The forces at the samples (into ``out``, two arrays of len(t), if given) and the event columns of
+    one strip (:func:`strip_slamming`); ``grid`` and ``work``: the fine grid of ``t`` and the arrays
+    of an earlier strip, to reuse."""
+    n, sub = t.size, int(substeps)
+    grid = _FineGrid(t, sub) if grid is None else grid
+    model = _StripModel(section, bottom_model=bottom_model, momentum_slamming=momentum_slamming,
+                        water_density_kg_m3=water_density_kg_m3, ochi_motter_k0=ochi_motter_k0, sub=sub)
+    fb_n, fm_n = (np.empty(n), np.empty(n)) if out is None else out
+    work = {"b": {}, "m": {}} if work is None else work
+    bottom, mom = _Regime(model.bottom_force, fb_n, work["b"]), _Regime(model.momentum_force, fm_n, work["m"])
+    fine_steps, closed = [], {"b": ([], [], []), "m": ([], [], [])}
+    for c0 in range(0, max(n - 1, 1), _CHUNK):  # the steps c0 .. c1 - 1, nodes c0 .. c1: in cache
+        _chunk_steps(model, grid, c0, min(c0 + _CHUNK, n - 1), d_c, v_c, (bottom, mom), fine_steps, closed)
+    for reg, key in ((bottom, "b"), (mom, "m")):
+        steps, bound, cross = closed[key]
+        if steps:
+            reg.set_closed(np.concatenate(steps), np.concatenate(bound), np.concatenate(cross),
+                           partial(_exact_bound, grid, model, key, d_c, v_c))
+    cond = model.conditions(d_c[[0, -1]], v_c[[0, -1]])  # at the first and last node (fine samples 0 and the last)
+    rows = np.unique(np.concatenate(fine_steps)) if fine_steps else np.zeros(0, np.int64)
+
+    def evaluate(steps):
+        j = sub * steps[:, None] + np.arange(sub + 1)[None, :]
+        tf = grid.times(j)
+        d, v = grid.values(j, d_c), grid.values(j, v_c)
+        c = model.conditions(d, v)
+        return tf, d, v, c, model.forces(d, v, c[1], c[2])
+
+    tf, d, v, c, (fb, fm) = evaluate(rows)
+    hf = np.diff(tf, axis=1)
+    bottom.set_fine(rows, fb, c[1], hf)
+    mom.set_fine(rows, fm, c[2], hf)
+    runs = [_fine_runs(cond[i], rows, c[i], sub, grid.n) for i in range(4)]  # entering (the phases), bottom, momentum, above
+
+    def refiner(k):
+        def refine(steps):
+            _, _, _, cc, ff = evaluate(steps)
+            return np.where(cc[k], ff[k - 1], -np.inf)
+        return refine
+
+    pb = _pulses(grid, runs[1], bottom, d_c, v_c, model.levels, refiner(1), where_max=False)
+    pm = _pulses(grid, runs[2], mom, d_c, v_c, model.levels, refiner(2), where_max=True)
+    events = _event_columns(grid, section, runs, pb, pm, d_c, s_c, threshold_velocity_m_s=threshold_velocity_m_s)
+    return fb_n, fm_n, events
+
+
+def _time_above(grid: _FineGrid, phases: _Runs, above: _Runs, d_c, deck) -> np.ndarray:
+    """Time with d above the deck within each phase's cycle, from its start to the next phase's: the runs of
+    fine samples above it, each closed at the interpolated crossings of the deck before its first
+    sample and after its last (extrapolated where a run is cut by a cycle's bounds)."""
+    out = np.zeros(phases.p.size)
+    if above.p.size == 0 or phases.p.size == 0:
+        return out
+    starts = phases.p
+    k0 = np.searchsorted(starts, above.p, side="right") - 1
+    k1 = np.searchsorted(starts, above.q, side="right") - 1
+    k0 = np.maximum(k0, 0)
+    keep = k1 >= 0
+    lo, hi = k0[keep], k1[keep] + 1
+    win, owner = _ranges(lo, hi)
+    p = np.maximum(above.p[keep][owner], starts[win])
+    ends = np.append(starts[1:], grid.n)  # exclusive ends of the cycles
+    q = np.minimum(above.q[keep][owner], ends[win] - 1)
+
+    def cross(i):  # the crossing of the deck between fine samples i - 1 and i (extrapolated as the definition does)
+        ta, tb_ = grid.times(i - 1), grid.times(i)
+        ya, yb = grid.values(i - 1, d_c), grid.values(i, d_c)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            w = np.where(yb != ya, (deck - ya) / (yb - ya), 1.0)
+        return ta + w * (tb_ - ta)
+
+    t0 = np.where(p > 0, cross(np.maximum(p, 1)), grid.times(p))
+    t1 = np.where(q + 1 < grid.n, cross(np.minimum(q + 1, grid.n - 1)), grid.times(q))
+    return np.bincount(win, weights=t1 - t0, minlength=phases.p.size)
+
+
+def _event_columns(grid: _FineGrid, section: StripSection, runs, pb: dict, pm: dict, d_c, s_c, *, threshold_velocity_m_s):
+    """The event columns (keys :data:`EVENT_KEYS`) of a strip, in the order of the definition: phase by
+    phase, its bottom pulses, then its momentum event."""
+    phases, bruns, mruns, above = runs
+    ph_b = np.searchsorted(phases.p, bruns.p, side="right") - 1
+    ph_m = np.searchsorted(phases.p, mruns.p, side="right") - 1
+    # re-entry of the emerged keel at the start of a bottom pulse, and the threshold rate there
+    p = bruns.p
+    pa = np.maximum(p - 1, 0)
+    da, db = grid.values(pa, d_c), grid.values(p, d_c)
+    sa, sb = grid.values(pa, s_c), grid.values(p, s_c)
+    reentry = (p > 0) & (da <= 0.0) & (0.0 < db)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        w = np.where(db != da, (0.0 - da) / (db - da), 1.0)
+    rate = np.where(reentry, sa + w * (sb - sa), np.nan)
+    slam = reentry & (rate > threshold_velocity_m_s)
+    # one momentum event per phase with momentum pulses
+    mph, first = np.unique(ph_m, return_index=True)
+    last = np.append(first[1:], ph_m.size)[: first.size] - 1
+    m_imp = np.bincount(ph_m, weights=pm["impulse"], minlength=phases.p.size)[mph]
+    m_peak = np.maximum.reduceat(pm["peak"], first) if mph.size else np.zeros(0)
+    m_fine = np.maximum.reduceat(pm["fine_max"], first) if mph.size else np.zeros(0)
+    # the first fine sample of the phase with its largest force
+    hit = np.flatnonzero(pm["fine_max"] == np.repeat(m_fine, np.diff(np.append(first, ph_m.size))))
+    _, first_hit = np.unique(ph_m[hit], return_index=True)
+    at = pm["at_max"][hit[first_hit]] if mph.size else np.zeros(0, np.int64)
+    m_t = np.where(m_fine > 0, grid.times(at), pm["t0"][first])
+    # common columns by phase
+    phase_of = np.concatenate([ph_b, mph])
+    deck_time = _time_above(grid, phases, above, d_c, section.deck_immersion_m)
+    complete = ((phases.p > 0) & (phases.q < grid.n - 1)).astype(int)
+    nb = ph_b.size
+    order = np.lexsort((np.concatenate([np.arange(nb), np.full(mph.size, nb)]), phase_of))
+    cols = {
+        "kind": np.concatenate([np.where(slam, "bottom", "bottom_entry").astype(object), np.full(mph.size, "momentum", object)]),
+        "t_s": np.concatenate([pb["t0"], m_t]),
+        "t_start_s": np.concatenate([pb["t0"], pm["t0"][first]]),
+        "t_end_s": np.concatenate([pb["t1"], pm["t1"][last]]),
+        "entry_velocity_m_s": np.concatenate([pb["v0"], pm["v0"][first]]),
+        "threshold_rate_m_s": np.concatenate([rate, np.full(mph.size, np.nan)]),
+        "peak_force_n_m": np.concatenate([pb["peak"], m_peak]),
+        "impulse_n_s_m": np.concatenate([pb["impulse"], m_imp]),
+        "time_above_deck_s": deck_time[phase_of],
+        "complete": complete[phase_of],
+    }
+    size = order.size
+    out = {
+        "strip": np.full(size, section.strip, np.int64), "x_m": np.full(size, section.x_m),
+        "deadrise_deg": np.full(size, math.degrees(section.deadrise_rad)),
+        **{k: v[order] for k, v in cols.items()},
+    }
+    return {k: out[k] for k in EVENT_KEYS}
 
 
 def strip_slamming(
@@ -575,6 +1004,7 @@ def strip_slamming(
     ochi_motter_k0: float | None = None,
     threshold_rate_m_s=None,
     substeps: int = SUBSTEPS,
+    as_columns: bool = False,
 ):
     """Impact forces and slam events of one strip.
 
@@ -603,40 +1033,57 @@ def strip_slamming(
         ``immersion_rate_m_s``.
     substeps : int
         Sub-steps per time step for the force evaluation and the impulses.
+    as_columns : bool
+        Return the events as columns (dict of arrays) instead of records.
 
     Returns
     -------
     f_bottom, f_momentum : ndarray
         Forces per unit length at the samples of ``t_s`` [N/m], upward: in the bottom region
         (0 < d < h_b) and above it (h_b <= d < deck).
-    events : list of dict
+    events : list of dict, or dict of ndarray
         One per pulse, keys :data:`EVENT_KEYS` (forces in N, not kN).
+
+    Notes
+    -----
+    The definition: d and the rates are interpolated linearly on a fine grid of ``substeps``
+    sub-steps per step (``np.linspace(t[0], t[-1], (nt - 1) substeps + 1)``); the regimes are
+    runs of fine samples; a pulse is a run closed at both ends at the interpolated crossing of
+    the level (or of a zero rate) that starts or ends it, with the force of the regime there;
+    its impulse is the trapezoidal rule over the fine samples and the two ends, its peak the
+    largest of them; the events are counted phase by phase (a phase: a run of entering
+    samples, its cycle up to the next phase for the time above the deck).
+
+    The computation gives that definition without a loop over samples or pulses and without
+    the fine grid of the whole record (10^7 samples a strip for a 3-hour record at 0.01 s): a
+    step whose two nodes lie on the same side of every level (0, h_b, the deck, and 0 for the
+    rate), not within a tolerance of one, has every fine sample in the regime of its nodes,
+    and there the trapezoidal sum of the wedge force :math:`K d\\,\\dot d^2` or of the momentum
+    force :math:`S(d)\\,\\dot d^2` (S linear in d between the midpoints of the m_inf table, at
+    most one midpoint crossed, S >= 0) over the fine samples is a cubic's sum in closed form;
+    the fine samples of every other step (the ends of the regimes, and the steps whose bound of
+    the force reaches a pulse's largest known force, for its peak) are evaluated one by one,
+    with the very times and interpolation of the fine grid. The forces at the samples are the
+    fine grid's to the bit, the events the same, their times and peaks to the bit or nearly and
+    their impulses to the rounding of the sums (measured against the definition computed sample
+    by sample: 6e-16 relative on the regular-wave cases, 4e-14 on a 1-hour record, whose fine
+    sample times carry a rounding of 1e-12 s that the closed forms do not see; the tests hold
+    them to 1e-12).
     """
     t = np.asarray(t_s, float)
-    n = len(t)
-    # fine grid: linear interpolation of d and its rates between the samples
-    tf = np.linspace(t[0], t[-1], (n - 1) * substeps + 1)
-    d = np.interp(tf, t, immersion_m)
-    v = np.interp(tf, t, immersion_rate_m_s)
-    s = v if threshold_rate_m_s is None else np.interp(tf, t, threshold_rate_m_s)
-    bottom_force = partial(_bottom_force, section, model=bottom_model, water_density_kg_m3=water_density_kg_m3,
-                           ochi_motter_k0=ochi_motter_k0)
-    momentum_force = partial(_momentum_force, section)
+    d = np.asarray(immersion_m, float)
+    v = np.asarray(immersion_rate_m_s, float)
+    s = v if threshold_rate_m_s is None else np.asarray(threshold_rate_m_s, float)
+    f_bot, f_mom, cols = _strip_records(t, d, v, s, section, bottom_model=bottom_model, momentum_slamming=momentum_slamming,
+                                        threshold_velocity_m_s=threshold_velocity_m_s, water_density_kg_m3=water_density_kg_m3,
+                                        ochi_motter_k0=ochi_motter_k0, substeps=substeps)
+    return f_bot, f_mom, cols if as_columns else _records(cols)
 
-    entering = v > 0.0
-    h_b, deck = section.bottom_height_m, section.deck_immersion_m
-    # one force law in the bottom region, whatever the entry speed; the momentum force above it, to
-    # the deck (above the deck m_inf is held at its deck value: no force)
-    in_bottom = entering & (d > 0.0) & (d < h_b)
-    if bottom_model == "none" and not momentum_slamming:
-        in_bottom[:] = False
-    in_momentum = entering & (d > 0.0) & (d >= h_b) & (d < deck) if momentum_slamming else np.zeros(d.shape, bool)
-    f_bot, f_mom = np.zeros_like(d), np.zeros_like(d)
-    f_bot[in_bottom] = bottom_force(d[in_bottom], v[in_bottom])
-    f_mom[in_momentum] = momentum_force(d[in_momentum], v[in_momentum])
-    events = _strip_events(section, tf, d, v, s, _runs(entering), _Regime(f_bot, in_bottom, bottom_force),
-                           _Regime(f_mom, in_momentum, momentum_force), threshold_velocity_m_s=threshold_velocity_m_s)
-    return f_bot[::substeps], f_mom[::substeps], events
+
+def _records(cols: dict) -> list[dict]:
+    """Event columns as one dict per event (Python scalars)."""
+    lists = {k: np.asarray(v).tolist() for k, v in cols.items()}
+    return [dict(zip(lists, row)) for row in zip(*lists.values())]
 
 
 # ------------------------------------------------------------------------------ one wave case
@@ -665,9 +1112,9 @@ def check_time_axis(t_s) -> np.ndarray:
 def slam_strips(
     t_s, relative_motion_m, relative_velocity_m_s, sections: list[StripSection], *,
     relative_rate_m_s=None, length_m: float, water_density_kg_m3: float, threshold_velocity_coefficient: float, bottom_model: str,
-    ochi_motter_k0: float | None, momentum_slamming: bool, swell_up_factor: float,
+    ochi_motter_k0: float | None, momentum_slamming: bool, swell_up_factor: float, as_columns: bool = False,
 ):
-    """Impact forces and slam events of the strips ``sections`` in one wave case.
+    """Impact forces and slam events of the strips ``sections`` in one wave case or one record of a sea state.
 
     Parameters
     ----------
@@ -685,13 +1132,16 @@ def slam_strips(
         Lpp (for Ochi's threshold, :func:`threshold_velocity`) [m] and water density [kg/m^3].
     threshold_velocity_coefficient, bottom_model, ochi_motter_k0, momentum_slamming, swell_up_factor
         The keys of the ``slamming`` config section (see the schema).
+    as_columns : bool
+        Return the events as columns (dict of arrays, keys :data:`EVENT_KEYS`) instead of records:
+        a long record holds 10^4 events and more.
 
     Returns
     -------
     f_bottom, f_momentum : ndarray, shape (n, nt)
         Forces per unit length [N/m], upward.
-    events : list of dict
-        The events of every strip, strip after strip, keys :data:`EVENT_KEYS`.
+    events : list of dict, or dict of ndarray
+        The events of every strip, strip after strip, keys :data:`EVENT_KEYS` (:func:`strip_slamming`).
     """
     check_options(bottom_model, ochi_motter_k0)
     t = check_time_axis(t_s)
@@ -704,19 +1154,23 @@ def slam_strips(
         "%d strips from x = %.2f m; threshold %.3f m/s; bottom model %s; momentum %s; swell-up %.3f",
         len(sections), sections[0].x_m if sections else float("nan"), v_star, bottom_model, momentum_slamming, swell_up_factor,
     )
-    f_bottom, f_momentum, events = np.zeros(r.shape), np.zeros(r.shape), []
+    f_bottom, f_momentum, cols = np.empty(r.shape), np.empty(r.shape), []
+    grid, work = _FineGrid(t, SUBSTEPS), {"b": {}, "m": {}}
+    d, dd, rate = np.empty(t.size), np.empty(t.size), np.empty(t.size)  # reused strip after strip
     for i, sec in enumerate(sections):
-        d, dd = immersion_history(r[i], v[i], sec.draught_m, swell_up_factor=swell_up_factor)
-        f_bottom[i], f_momentum[i], ev = strip_slamming(
-            t, d, dd, sec, bottom_model=bottom_model, momentum_slamming=momentum_slamming,
+        immersion_history(r[i], v[i], sec.draught_m, swell_up_factor=swell_up_factor, out=(d, dd))
+        np.multiply(w[i], -swell_up_factor, out=rate)
+        _, _, ev = _strip_records(
+            t, d, dd, rate, sec, bottom_model=bottom_model, momentum_slamming=momentum_slamming,
             threshold_velocity_m_s=v_star, water_density_kg_m3=water_density_kg_m3, ochi_motter_k0=ochi_motter_k0,
-            threshold_rate_m_s=-swell_up_factor * w[i],
+            substeps=SUBSTEPS, out=(f_bottom[i], f_momentum[i]), grid=grid, work=work,
         )
-        events.extend(ev)
+        cols.append(ev)
         log.info(
             "strip %d x = %.2f m: T %.3f m, deck immersion %.3f m, deadrise %.1f deg; min d %.3f m, max d %.3f m; "
             "%d bottom slams, %d bottom entries below the threshold, %d momentum events",
             sec.strip, sec.x_m, sec.draught_m, sec.deck_immersion_m, math.degrees(sec.deadrise_rad), d.min(), d.max(),
-            *(sum(e["kind"] == k for e in ev) for k in ("bottom", "bottom_entry", "momentum")),
+            *(int(np.count_nonzero(ev["kind"] == k)) for k in ("bottom", "bottom_entry", "momentum")),
         )
-    return f_bottom, f_momentum, events
+    events = {k: np.concatenate([c[k] for c in cols]) if cols else np.zeros(0) for k in EVENT_KEYS}
+    return f_bottom, f_momentum, events if as_columns else _records(events)

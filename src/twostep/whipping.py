@@ -8,7 +8,10 @@ The slam loads f(x, t) per unit length are projected onto the wet modes of the h
 
 is integrated exactly for a load that is piecewise linear in time (first-order hold: the
 state-transition matrix of each mode from the matrix exponential :func:`expm`, a few lines of
-numpy that spare every job the import of scipy; ``scipy.signal.lsim`` does the same). The whipping shear force and
+numpy that spare every job the import of scipy; ``scipy.signal.lsim`` does the same). The
+recursion over the samples runs by blocks of steps in numpy (:func:`linear_recursion`) on the
+regular-wave records, and on long records (a sea state's 10^6 samples) as a recursive filter in C,
+``scipy.signal.lfilter`` (:func:`modal_filters`, :func:`filtered_states`). The whipping shear force and
 bending moment at a cut follow by force summation over the hull forward of the cut: slam load
 minus the inertia of the wet mass, :math:`q(x,t) = f(x,t) - (m(x) + J m_\\infty(x))\\,\\ddot w(x,t)`
 with :math:`\\ddot w = \\sum_r \\ddot q_r \\phi_r`. The rigid modes give the quasi-static
@@ -21,7 +24,10 @@ simulation would (the first-slam reading of :mod:`twostep.superpose`).
 
 The functions compose: :func:`modal_forces` (the slam load on every mode), :func:`modal_histories`
 (the modal coordinates, periodic or from rest) and :func:`section_loads` (the force summation).
-:func:`whipping_response` is the whipping stage's chain of the three; :func:`scaled_stiffness_moments`
+:func:`whipping_response` is the whipping stage's chain of the three; :func:`whipping_moments` the
+same chain for a long record loaded at the forebody strips only, returning what the statistics of a
+sea state need (the moments and shears at a few cuts, the accelerations at a few points) without the
+(nt, n_strips) arrays; :func:`scaled_stiffness_moments`
 is the same chain with the hull-girder stiffness times a factor, for the stiffness scan (every
 wet frequency times the factor's square root, shapes and masses as they are).
 
@@ -351,19 +357,176 @@ def periodic_initial_states(
     return _periodic_constants(t, *_discretised(t, forces, w, z, m), period_s, w, z, m)
 
 
-def _periodic_constants(t_s, phi, u, period_s, omega_rad_s, zeta, mass_kg) -> np.ndarray:
-    """c of :func:`periodic_initial_states` from the modes' step matrices ``phi`` and inputs ``u``."""
+def _period_end(t_s, period_s) -> tuple[float, int, float]:
+    """The end nT of the last whole period of the record [s], the sample k with t_k <= nT < t_k+1 and
+    the fraction of the step at nT."""
     n = int(np.floor((t_s[-1] - t_s[0]) / period_s + 1e-9))
     if n < 1:
         raise ValueError(f"the record ({t_s[-1] - t_s[0]:.3f} s) is shorter than one period ({period_s:.3f} s)")
     tn = t_s[0] + n * period_s
-    # y_0(nT) by linear interpolation between the two samples around nT
     k = min(int(np.searchsorted(t_s, tn, side="right")) - 1, len(t_s) - 2)
-    frac = (tn - t_s[k]) / (t_s[k + 1] - t_s[k])
-    y = linear_recursion(phi, u, np.zeros((phi.shape[0], 2)), rows=[k, k + 1])
-    yn = (1 - frac) * y[:, 0] + frac * y[:, 1]  # (n_modes, 2)
+    return n * period_s, k, (tn - t_s[k]) / (t_s[k + 1] - t_s[k])
+
+
+def _periodic_solve(y, frac, duration_s, omega_rad_s, zeta, mass_kg) -> np.ndarray:
+    """c = (I - Phi(nT))^-1 y_0(nT) from the states from rest ``y`` (n_modes, 2, 2) at the samples around nT."""
+    yn = (1 - frac) * y[:, 0] + frac * y[:, 1]  # (n_modes, 2): y_0(nT) by linear interpolation between the samples
     a, _ = _state_space(omega_rad_s, zeta, mass_kg)
-    return np.linalg.solve(np.eye(2) - expm(a.reshape(-1, 2, 2) * (n * period_s)), yn[..., None])[..., 0]
+    return np.linalg.solve(np.eye(2) - expm(a.reshape(-1, 2, 2) * duration_s), yn[..., None])[..., 0]
+
+
+def _periodic_constants(t_s, phi, u, period_s, omega_rad_s, zeta, mass_kg) -> np.ndarray:
+    """c of :func:`periodic_initial_states` from the modes' step matrices ``phi`` and inputs ``u``."""
+    duration, k, frac = _period_end(t_s, period_s)
+    y = linear_recursion(phi, u, np.zeros((phi.shape[0], 2)), rows=[k, k + 1])
+    return _periodic_solve(y, frac, duration, omega_rad_s, zeta, mass_kg)
+
+
+#: Records of at least this many samples are integrated by ``scipy.signal.lfilter``
+#: (:func:`filtered_states`), shorter ones by :func:`linear_recursion`: importing scipy.signal
+#: costs a job 0.4 s beyond the scipy modules a sea-state job imports anyway (about 1 s cold),
+#: and the filters save 1.4 us a sample of 7 modes (measured on 2e5 and 1.08e6 samples: 1.8 us by
+#: blocks, 0.3 to 0.5 us filtered), so they pay from 3e5 to 7e5 samples; the regular-wave cases
+#: (about 1e4 samples) keep the import-free recursion and their results to the bit, a 3-hour
+#: record at 0.01 s (1.08e6) is filtered.
+LFILTER_MIN_SAMPLES = 500_000
+
+#: Integration methods of :func:`modal_histories`.
+METHODS = ("auto", "blocks", "lfilter")
+
+
+def modal_filters(omega_rad_s, zeta, mass_kg, dt: float):
+    """The exact first-order-hold recursion of damped elastic modes as complex first-order filters.
+
+    Parameters
+    ----------
+    omega_rad_s, zeta, mass_kg : ndarray, shape (n,)
+        Natural frequencies (> 0) [rad/s], damping ratios (0 <= zeta < 1) [-] and generalised
+        masses [kg] of the modes.
+    dt : float
+        Time step [s].
+
+    Returns
+    -------
+    s : complex ndarray, shape (n,)
+        Eigenvalue :math:`s = -\\zeta\\omega + i\\omega\\sqrt{1 - \\zeta^2}` of each mode [1/s].
+    pole : complex ndarray, shape (n,)
+        :math:`\\lambda = e^{s\\,dt}`.
+    b : complex ndarray, shape (n, 2)
+        :math:`(\\beta_1, \\beta_0)`: the filter ``lfilter(b, [1, -pole], f)`` of the generalised
+        force samples gives :math:`z_k` with :math:`q = 2\\,\\mathrm{Re}\\,z`,
+        :math:`\\dot q = 2\\,\\mathrm{Re}\\,(s z)` [m, m/s].
+    left : complex ndarray, shape (n, 2)
+        The row r with :math:`z = r \\cdot (q, \\dot q)`, for the initial state.
+
+    Notes
+    -----
+    :func:`first_order_hold` gives :math:`y_{k+1} = \\Phi y_k + g_0 f_k + g_1 f_{k+1}` for
+    :math:`y = (q, \\dot q)`. With :math:`e = (1, s)` the eigenvector of A for s and
+    :math:`r = (\\bar s, -1)/(\\bar s - s)` its left eigenvector (:math:`r A = s r`,
+    :math:`r \\cdot e = 1`, :math:`r \\cdot \\bar e = 0`), :math:`y = z e + \\bar z \\bar e` with
+    :math:`z = r \\cdot y`, and since :math:`r \\Phi = \\lambda r`,
+
+    .. math:: z_{k+1} = \\lambda z_k + \\beta_0 f_k + \\beta_1 f_{k+1}, \\qquad
+              \\beta_0 = r \\cdot g_0, \\quad \\beta_1 = r \\cdot g_1,
+
+    a first-order filter :math:`B(z)/A(z) = (\\beta_1 + \\beta_0 z^{-1})/(1 - \\lambda z^{-1})`.
+    The same recursion is, per output, the real second-order filter of the two conjugate
+    sections together (Cayley-Hamilton, :math:`\\Phi^2 - \\mathrm{tr}\\Phi\\,\\Phi + \\det\\Phi\\, I = 0`):
+
+    .. math:: a = (1, -\\mathrm{tr}\\,\\Phi, \\det\\Phi), \\qquad
+              b = (g_1,\\; \\Phi g_1 + g_0 + a_1 g_1,\\; \\Phi g_0 + a_1 g_0)
+
+    (first components for q, second for :math:`\\dot q`); its direct form rounds with an error
+    that grows as :math:`1/(\\omega\\,dt)^2` for the poles near z = 1 of a lightly damped mode
+    sampled finely (measured against a long-double recursion over 2e5 steps of dt = 0.01 s at
+    0.7 Hz: 1.3e-12 of the peak, 1.6e-13 for the first-order form, 7e-15 for
+    :func:`linear_recursion`), hence the first-order sections.
+
+    References
+    ----------
+    .. [1] Franklin, G.F., Powell, J.D., Workman, M.L., 1998. Digital Control of Dynamic Systems,
+       3rd ed. Addison-Wesley, sec. 6.3 (first-order hold), ch. 4 (z-transform of a state recursion).
+    """
+    w, z, m = (np.atleast_1d(np.asarray(v, float)) for v in (omega_rad_s, zeta, mass_kg))
+    if np.any(w <= 0) or np.any((z < 0) | (z >= 1)):
+        raise ValueError(f"modal_filters: omega {w!r} rad/s, zeta {z!r}: expected omega > 0 and 0 <= zeta < 1 (damped elastic modes)")
+    phi, g0, g1 = first_order_hold(*_state_space(w, z, m), dt)
+    s = -z * w + 1j * w * np.sqrt(1.0 - z * z)
+    left = np.stack([np.conj(s), -np.ones_like(s)], axis=-1) / (np.conj(s) - s)[:, None]
+    b = np.stack([np.sum(left * g1, axis=-1), np.sum(left * g0, axis=-1)], axis=-1)
+    return s, np.exp(s * dt), b, left
+
+
+def filtered_states(t_s, forces_n, *, omega_rad_s, zeta, mass_kg, initial_state=None) -> tuple[np.ndarray, np.ndarray]:
+    """Modal coordinates and velocities of :func:`modal_histories` by ``scipy.signal.lfilter``.
+
+    Parameters
+    ----------
+    t_s : ndarray, shape (nt,)
+        Equally spaced times [s].
+    forces_n : ndarray, shape (nt, n_modes)
+        Generalised forces, linear between samples [N].
+    omega_rad_s, zeta, mass_kg : ndarray, shape (n_modes,)
+        Natural frequencies (0 for a rigid mode) [rad/s], damping ratios (below 1) [-] and
+        generalised masses [kg].
+    initial_state : ndarray, shape (n_modes, 2), optional
+        Coordinate and velocity at ``t_s[0]``; at rest if omitted.
+
+    Returns
+    -------
+    q, q_dot : ndarray, shape (nt, n_modes)
+        The states of the recursion :math:`y_{k+1} = \\Phi y_k + g_0 f_k + g_1 f_{k+1}`
+        (:func:`first_order_hold`) [m, m/s]; views of mode-major arrays (n_modes, nt), as every
+        mode's history is made in one piece (``forces_n`` is best given as such a view too).
+
+    Notes
+    -----
+    Elastic modes: the first-order filters of :func:`modal_filters`, the initial condition of
+    ``lfilter``'s transposed direct form set so that its first output is :math:`z_0`
+    (``zi`` = :math:`z_0 - \\beta_1 f_0`). Rigid modes (omega = 0): the exact double integral of
+    the piecewise-linear acceleration :math:`a = Q/M`,
+    :math:`\\dot q_{k+1} = \\dot q_k + dt\\,(a_k + a_{k+1})/2`,
+    :math:`q_{k+1} = q_k + dt\\,\\dot q_k + dt^2 (2 a_k + a_{k+1})/6` (a running sum: their
+    coordinate drifts over a long record from rest, and only their acceleration :math:`Q/M`
+    enters the loads).
+    """
+    from scipy.signal import lfilter  # only for long records: the import costs a job 0.4 to 1 s
+
+    t = np.asarray(t_s, float)
+    f = np.asarray(forces_n, float).reshape(t.size, -1)
+    n_modes = f.shape[1]
+    w, z, m = (np.broadcast_to(np.asarray(v, float), (n_modes,)) for v in (omega_rad_s, zeta, mass_kg))
+    y0 = np.zeros((n_modes, 2)) if initial_state is None else np.asarray(initial_state, float).reshape(n_modes, 2)
+    if t.size < 2:
+        return np.tile(y0[:, 0], (t.size, 1)), np.tile(y0[:, 1], (t.size, 1))
+    dt = _time_step(t)
+    ft = f.T  # (n_modes, nt)
+    q, qd = np.empty((n_modes, t.size)), np.empty((n_modes, t.size))
+    elastic = np.flatnonzero(w > 0)
+    for r in np.flatnonzero(w == 0):
+        a = ft[r] / m[r]
+        inc = a[:-1] + a[1:]
+        inc *= 0.5 * dt
+        qd[r, 0], q[r, 0] = y0[r, 1], y0[r, 0]
+        np.cumsum(inc, out=qd[r, 1:])
+        qd[r, 1:] += y0[r, 1]
+        np.multiply(a[:-1], 2.0, out=inc)
+        inc += a[1:]
+        inc *= dt * dt / 6.0
+        inc += dt * qd[r, :-1]
+        np.cumsum(inc, out=q[r, 1:])
+        q[r, 1:] += y0[r, 0]
+    if elastic.size:
+        s, pole, b, left = modal_filters(w[elastic], z[elastic], m[elastic], dt)
+        z0 = np.sum(left * y0[elastic], axis=-1)
+        for j, r in enumerate(elastic):
+            fr = np.ascontiguousarray(ft[r])
+            zz = lfilter(b[j], [1.0, -pole[j]], fr, zi=[z0[j] - b[j, 0] * fr[0]])[0]
+            np.multiply(zz.real, 2.0, out=q[r])
+            np.multiply(zz.real, 2.0 * s[j].real, out=qd[r])
+            qd[r] -= (2.0 * s[j].imag) * zz.imag
+    return q.T, qd.T
 
 
 def periodic_initial_state(t_s, force_n, period_s, *, omega_rad_s, zeta, mass_kg) -> np.ndarray:
@@ -376,6 +539,42 @@ def interpolate_shapes(x_nodes_m: np.ndarray, deflection: np.ndarray, x_m: np.nd
     return np.array([np.interp(x_m, x_nodes_m, d) for d in np.atleast_2d(deflection)])
 
 
+def _time_step(t: np.ndarray) -> float:
+    """The step of an equally spaced time axis of at least two samples [s]."""
+    dt = np.diff(t)
+    if t.size > 2 and np.ptp(dt) > 1e-9 * dt.mean():
+        raise ValueError("t_s: expected equally spaced times")
+    return float(dt[0])
+
+
+def _filtered_accelerations(t, forces, w, z, m, y0) -> np.ndarray:
+    """The accelerations (nt, n_modes) of :func:`modal_histories` by the filters of :func:`filtered_states`,
+    mode by mode, with the same arithmetic and no coordinate of a rigid mode (its acceleration is Q/M)."""
+    from scipy.signal import lfilter
+
+    if t.size < 2:
+        return forces / m - w**2 * y0[:, 0] - 2.0 * z * w * y0[:, 1]
+    dt = _time_step(t)
+    ft = forces.T  # (n_modes, nt); rows contiguous when forces is a view of a mode-major array
+    qdd = np.empty(ft.shape)
+    elastic = np.flatnonzero(w > 0)
+    for r in np.flatnonzero(w == 0):
+        np.divide(ft[r], m[r], out=qdd[r])
+    if elastic.size:
+        s, pole, b, left = modal_filters(w[elastic], z[elastic], m[elastic], dt)
+        z0 = np.sum(left * y0[elastic], axis=-1)
+        for j, r in enumerate(elastic):
+            fr = np.ascontiguousarray(ft[r])
+            zz = lfilter(b[j], [1.0, -pole[j]], fr, zi=[z0[j] - b[j, 0] * fr[0]])[0]
+            q = np.multiply(zz.real, 2.0)
+            qd = np.multiply(zz.real, 2.0 * s[j].real)
+            qd -= (2.0 * s[j].imag) * zz.imag
+            np.divide(fr, m[r], out=qdd[r])
+            qdd[r] -= 2.0 * z[r] * w[r] * qd
+            qdd[r] -= w[r] ** 2 * q
+    return qdd.T
+
+
 def modal_histories(
     t_s: np.ndarray,
     forces_n: np.ndarray,
@@ -386,6 +585,8 @@ def modal_histories(
     initial_state: str = "periodic",
     period_s: float | None = None,
     rows: np.ndarray | None = None,
+    method: str = "auto",
+    coordinates: bool = True,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Modal coordinates under generalised forces, from the periodic steady state or from rest.
 
@@ -408,6 +609,13 @@ def modal_histories(
     rows : ndarray of bool, shape (nt,), optional
         The samples to return (all if omitted): only the blocks of steps that hold them are
         integrated in full, the others give their end states (:func:`linear_recursion`).
+    method : {"auto", "blocks", "lfilter"}
+        The same exact recursion by blocks of steps in numpy (:func:`linear_recursion`) or as
+        recursive filters (:func:`filtered_states`); ``auto`` filters records of
+        :data:`LFILTER_MIN_SAMPLES` samples or more whose elastic modes are underdamped.
+    coordinates : bool
+        Return q and q_dot; with False only the accelerations are returned (q and q_dot are None)
+        and, filtered, no coordinate of a rigid mode is computed.
 
     Returns
     -------
@@ -418,12 +626,15 @@ def modal_histories(
     -----
     The periodic state is the response from the initial state c of
     :func:`periodic_initial_states` (found from the response from rest at the end of the last
-    whole period of the record). The acceleration follows from the equation of motion.
+    whole period of the record). The acceleration follows from the equation of motion; a rigid
+    mode's is :math:`Q/M`, whatever its coordinate (which drifts over a long record from rest).
     """
     if initial_state not in ("periodic", "rest"):
         raise ValueError(f"initial_state = {initial_state!r}: expected 'periodic' or 'rest'")
     if initial_state == "periodic" and not period_s:
         raise ValueError("initial_state = 'periodic' needs the load period period_s")
+    if method not in METHODS:
+        raise ValueError(f"method = {method!r}: expected one of {list(METHODS)}")
     t = np.asarray(t_s, float)
     forces = np.asarray(forces_n, float).reshape(t.size, -1)
     n_modes = forces.shape[1]
@@ -432,13 +643,32 @@ def modal_histories(
     if idx.size == 0:
         raise ValueError("rows: expected at least one sample")
     elastic = np.flatnonzero(w > 0)
-    phi, u = _discretised(t, forces, w, z, m)
+    if method == "auto":
+        method = "lfilter" if t.size >= LFILTER_MIN_SAMPLES and np.all(z[elastic] < 1) else "blocks"
     y0 = np.zeros((n_modes, 2))
-    if initial_state == "periodic" and elastic.size:
-        y0[elastic] = _periodic_constants(t, phi[elastic], u[elastic], period_s, w[elastic], z[elastic], m[elastic])
-    y = linear_recursion(phi, u, y0, rows=idx)
-    q, qd = y[..., 0].T, y[..., 1].T
-    return q, qd, forces[idx] / m - 2.0 * z * w * qd - w**2 * q
+    if method == "lfilter":
+        kw = dict(omega_rad_s=w[elastic], zeta=z[elastic], mass_kg=m[elastic])
+        if initial_state == "periodic" and elastic.size:
+            duration, k, frac = _period_end(t, period_s)
+            q0, qd0 = filtered_states(t[: k + 2], forces[: k + 2, elastic], **kw)
+            y0[elastic] = _periodic_solve(np.stack([q0[k:].T, qd0[k:].T], axis=-1), frac, duration, **kw)
+        if not coordinates:
+            qdd = _filtered_accelerations(t, forces, w, z, m, y0)
+            return None, None, (qdd if rows is None else qdd[idx])
+        q, qd = filtered_states(t, forces, omega_rad_s=w, zeta=z, mass_kg=m, initial_state=y0)
+        if rows is not None:
+            q, qd = q[idx], qd[idx]
+    else:
+        phi, u = _discretised(t, forces, w, z, m)
+        if initial_state == "periodic" and elastic.size:
+            y0[elastic] = _periodic_constants(t, phi[elastic], u[elastic], period_s, w[elastic], z[elastic], m[elastic])
+        y = linear_recursion(phi, u, y0, rows=idx)
+        q, qd = y[..., 0].T, y[..., 1].T
+    f = forces if rows is None else forces[idx]
+    qdd = f / m - 2.0 * z * w * qd - w**2 * q
+    rigid = np.flatnonzero(w == 0)
+    qdd[:, rigid] = f[:, rigid] / m[rigid]  # the same values; no use of a rigid mode's coordinate
+    return (q, qd, qdd) if coordinates else (None, None, qdd)
 
 
 def section_loads(
@@ -544,6 +774,105 @@ def whipping_response(
                                   wet_mass_kg_m=wet_mass_kg_m, x_cuts_m=x_cuts_m)
     accel = qdd[:, keep] @ np.asarray(shapes)[keep]
     return {"q": q, "q_dot": qd, "q_ddot": qdd, "modal_force": forces, "shear_n": shear, "moment_nm": moment, "acceleration": accel}
+
+
+def whipping_moments(
+    t_s: np.ndarray,
+    forebody_load_n_m: np.ndarray,
+    forebody_strips: np.ndarray,
+    *,
+    x_m: np.ndarray,
+    width_m: np.ndarray,
+    wet_mass_kg_m: np.ndarray,
+    shapes: np.ndarray,
+    omega_rad_s: np.ndarray,
+    zeta: np.ndarray,
+    generalised_mass_kg: np.ndarray,
+    x_cuts_m: np.ndarray,
+    inertia_modes: np.ndarray | None = None,
+    point_shapes: np.ndarray | None = None,
+    acceleration_modes: np.ndarray | None = None,
+    initial_state: str = "rest",
+    period_s: float | None = None,
+    method: str = "auto",
+) -> dict[str, np.ndarray]:
+    """Whipping moment and shear at a few cuts and accelerations at a few points under slam loads on
+    the forebody strips: :func:`whipping_response` for a long record, without its (nt, n_strips) arrays.
+
+    Parameters
+    ----------
+    t_s : ndarray, shape (nt,)
+        Equally spaced times [s].
+    forebody_load_n_m : ndarray, shape (n_fb, nt)
+        Slam load per unit length on the loaded strips, upward [N/m]: the sum of the two forces
+        of :func:`twostep.slamming.slam_strips`, in its layout. Every other strip carries none.
+    forebody_strips : array_like of int, shape (n_fb,)
+        Positions of the loaded strips in ``x_m`` (distinct).
+    x_m, width_m, wet_mass_kg_m, shapes, omega_rad_s, zeta, generalised_mass_kg, x_cuts_m, inertia_modes
+        As :func:`whipping_response`: every strip of the hull, every mode integrated, the cuts
+        (a few) and the modes of the moment.
+    point_shapes : ndarray, shape (n_modes, n_points), optional
+        Deflections of the modes at points where the acceleration is wanted (the AP and the FP,
+        say) [-].
+    acceleration_modes : ndarray of bool, shape (n_modes,), optional
+        The modes of those accelerations (all if omitted).
+    initial_state : {"rest", "periodic"}
+        From rest at ``t_s[0]`` (a realization of a sea state), or the periodic steady state of
+        period ``period_s`` (:func:`modal_histories`).
+    period_s : float, optional
+        Period of the load [s], with ``periodic``.
+    method : {"auto", "blocks", "lfilter"}
+        The integration of :func:`modal_histories`.
+
+    Returns
+    -------
+    dict
+        ``q_ddot`` (nt, n_modes): modal accelerations [m/s^2] (a rigid mode's is Q/M; no
+        coordinate of a rigid mode is used); ``modal_force`` (nt, n_modes) [N]; ``shear_n``,
+        ``moment_nm`` (nt, n_cuts) [N, N m], hogging positive; with ``point_shapes``,
+        ``acceleration_m_s2`` (nt, n_points) [m/s^2].
+
+    Notes
+    -----
+    The arithmetic of :func:`whipping_response` (generalised forces, modal histories, force
+    summation of :func:`section_loads`) with the sums over strips taken over the loaded strips
+    only, where the others contribute exact zeros: the same results to rounding. Memory: the
+    loads, and about four arrays of (nt, n_modes) and the outputs (0.3 GB for 10^6 samples of
+    9 modes), against the (nt, n_strips) load and acceleration arrays of
+    :func:`whipping_response` and its (n_modes, nt, 2) step inputs.
+    """
+    t = np.asarray(t_s, float)
+    load = np.asarray(forebody_load_n_m, float)
+    fb = np.asarray(forebody_strips)
+    x, width, wet = (np.asarray(v, float) for v in (x_m, width_m, wet_mass_kg_m))
+    phi = np.asarray(shapes, float)
+    if fb.ndim != 1 or not np.issubdtype(fb.dtype, np.integer) or fb.size == 0:
+        raise ValueError(f"forebody_strips: {forebody_strips!r}; expected a non-empty 1-D array of strip positions")
+    if fb.min() < 0 or fb.max() >= x.size or np.unique(fb).size != fb.size:
+        raise ValueError(f"forebody_strips: {fb.tolist()}; expected distinct positions from 0 to {x.size - 1} in x_m")
+    if load.shape != (fb.size, t.size):
+        raise ValueError(f"forebody_load_n_m: shape {load.shape}; expected (n_fb, nt) = ({fb.size}, {t.size})")
+    if phi.ndim != 2 or phi.shape[1] != x.size:
+        raise ValueError(f"shapes: shape {phi.shape}; expected (n_modes, {x.size}) at the strips x_m")
+    n_modes = phi.shape[0]
+    keep = np.ones(n_modes, bool) if inertia_modes is None else np.asarray(inertia_modes, bool)
+    # every product with the long time axis last (short-by-long matrix products), returned as (nt, k) views
+    forces = (phi[:, fb] * width[fb]) @ load  # (n_modes, nt): modal_forces over the loaded strips
+    _, _, qdd = modal_histories(t, forces.T, omega_rad_s=omega_rad_s, zeta=zeta, mass_kg=generalised_mass_kg,
+                                initial_state=initial_state, period_s=period_s, method=method, coordinates=False)
+    qdd_t = np.ascontiguousarray(qdd.T)  # (n_modes, nt)
+    aft, fore = x - width / 2, x + width / 2
+    shear_w, moment_w = loads_at_cuts(aft[fb], fore[fb], np.eye(fb.size), x_cuts_m)  # (n_fb, n_cut): each strip's weight
+    shear_r, moment_r = loads_at_cuts(aft, fore, phi[keep] * wet[None, :], x_cuts_m)  # (n_keep, n_cut)
+    out = {"q_ddot": qdd_t.T, "modal_force": forces.T, "shear_n": (shear_w.T @ load - shear_r.T @ qdd_t[keep]).T,
+           "moment_nm": (moment_w.T @ load - moment_r.T @ qdd_t[keep]).T}
+    if point_shapes is not None:
+        pts = np.asarray(point_shapes, float)
+        if pts.ndim != 2 or pts.shape[0] != n_modes:
+            raise ValueError(f"point_shapes: shape {pts.shape}; expected (n_modes, n_points) = ({n_modes}, n_points)")
+        acc = np.ones(n_modes, bool) if acceleration_modes is None else np.asarray(acceleration_modes, bool)
+        out["acceleration_m_s2"] = (pts[acc].T @ qdd_t[acc]).T
+    return out
 
 
 def scaled_stiffness_moments(

@@ -2,6 +2,7 @@
 # the stage registry twostep.stages (STAGES, PLOTS), which imports nothing heavy.
 import json
 import logging
+import os
 import re
 import shlex
 import sys
@@ -153,6 +154,18 @@ REPORT = {
     "results/ensemble/spread.csv": ("ensemble_spread.rst", "Ensemble"),
     "results/figures/ensemble_vs_height.png": ("ensemble_vs_height.rst", "Ensemble"),
     "results/figures/ensemble_envelopes.png": ("ensemble_envelopes.rst", "Ensemble"),
+    "results/figures/seastate_{sea_state}_exceedance.png": (
+        "seastate_exceedance.rst",
+        "Irregular seas",
+    ),
+    "results/figures/seastate_{sea_state}_slam_rates.png": (
+        "seastate_slam_rates.rst",
+        "Irregular seas",
+    ),
+    "results/figures/seastate_{sea_state}_largest_slam.png": (
+        "seastate_largest_slam.rst",
+        "Irregular seas",
+    ),
 }
 
 
@@ -277,7 +290,7 @@ def priority(name):
 # warning and error (a failed job's block with its log, and the log's last line), and the summary
 # table at the end. `-p` (--printshellcmds) or --verbose give Snakemake's whole output there.
 RUN_LOG = "logs/snakemake.log"
-RUN = {"start": None, "failed_logs": []}
+RUN = {"start": None, "failed_logs": [], "log": RUN_LOG}
 CONSOLE_HIDDEN_TEXT = re.compile(
     r"(Select jobs to execute\.\.\.|Execute \d+ jobs\.\.\.|Assuming unrestricted shared "
     r"filesystem usage\.|Using shell: .*|Provided cores: .*|Rules claiming more threads will be "
@@ -289,7 +302,8 @@ def watch_console():
     """Note the log of every failed job; keep the per-job blocks off the terminal (see above)."""
     try:
         from snakemake.logging import LogEvent, get_event, logger
-    except ImportError:  # another Snakemake's logging: its console as it is
+    except ImportError:  # Snakemake 8's logging
+        watch_console_snakemake8()
         return
     settings = workflow.output_settings
     verbose = settings is None or settings.verbose or settings.printshellcmds
@@ -323,7 +337,8 @@ def start_run_log():
         from snakemake.logging import DefaultFilter, DefaultFormatter, logger
 
         keep = DefaultFilter(None, False, False, False, False)  # nothing quiet
-    except (ImportError, TypeError):  # another Snakemake's logging: its own log only
+    except (ImportError, TypeError):  # Snakemake 8's logging: its own log of the run
+        start_run_log_snakemake8()
         return
     Path(RUN_LOG).parent.mkdir(parents=True, exist_ok=True)
     handler = logging.FileHandler(RUN_LOG, mode="w")
@@ -331,6 +346,52 @@ def start_run_log():
     handler.addFilter(keep)
     handler.setLevel(logging.INFO)
     logger.addHandler(handler)
+
+
+# Snakemake 8 (no LogEvent): the same console from its own logger. Its per-job blocks are the records
+# that open with the job's rule (the word rule or localrule, the name, a colon), each after a time
+# stamp and between empty records; they stay in Snakemake's own log of the run (.snakemake/log/),
+# where it writes all of its output.
+SNAKEMAKE8_HIDDEN_TEXT = re.compile(
+    r"(\s*(local)?(rule|checkpoint) \w+:\n.*|\s*\[\w{3} \w{3} +\d+ [\d:]+ \d{4}\]|\s*)",
+    re.DOTALL,
+)
+
+
+def watch_console_snakemake8():
+    """Snakemake 8: note the log of every failed job (its job_error messages)."""
+    try:
+        from snakemake.logging import logger
+    except ImportError:
+        return
+
+    def note_failure(msg):
+        if msg.get("level") == "job_error":
+            RUN["failed_logs"].extend(list(msg.get("log") or [])[:1])
+
+    if isinstance(getattr(logger, "log_handler", None), list):
+        logger.log_handler.append(note_failure)
+
+
+def start_run_log_snakemake8():
+    """Snakemake 8, at the start of a run: name its own log of the run, and keep the per-job
+    blocks off the terminal (not with -p or --verbose)."""
+    try:
+        from snakemake.logging import logger
+    except ImportError:
+        return
+    path = logger.get_logfile() if hasattr(logger, "get_logfile") else None
+    if path:
+        RUN["log"] = os.path.relpath(path)
+    settings = workflow.output_settings
+    if settings is None or settings.verbose or settings.printshellcmds:
+        return
+    stream = getattr(logger, "stream_handler", None)
+    if stream is not None:
+        stream.addFilter(
+            lambda record: not SNAKEMAKE8_HIDDEN_TEXT.fullmatch(str(record.msg or ""))
+            and not CONSOLE_HIDDEN_TEXT.fullmatch(str(record.msg or ""))
+        )
 
 
 def console_is_silent():
@@ -346,7 +407,7 @@ def print_summary():
         return
     if RUN["start"] is not None and path.stat().st_mtime < RUN["start"] - 1:
         return
-    print(f"\nSnakemake's log of the run: {RUN_LOG}; one log per job in logs/.\n")
+    print(f"\nSnakemake's log of the run: {RUN['log']}; one log per job in logs/.\n")
     print(path.read_text(), end="", flush=True)
 
 
@@ -359,7 +420,7 @@ def print_failures():
         text = path.read_text(errors="replace") if path.is_file() else ""
         lines = [ln for ln in text.splitlines() if ln.strip()]
         print(f"twostep: {log}: {lines[-1] if lines else '(empty)'}", file=sys.stderr)
-    print(f"twostep: Snakemake's log of the run: {RUN_LOG}", file=sys.stderr)
+    print(f"twostep: Snakemake's log of the run: {RUN['log']}", file=sys.stderr)
 
 
 watch_console()

@@ -19,6 +19,9 @@ for _rule, _name, _ids, _case_logs in ONCE + BATCHED:
         benchmark:
             f"logs/benchmark/{_rule}.tsv"
         priority: priority(_name)
+        threads: 1
+        resources:
+            **job_resources(_name, _ids),
         params:
             module=module_of(_name),
             # a function: the ensemble's params hold "{case}" templates, which Snakemake would
@@ -44,6 +47,9 @@ for _rule, _variant in VARIANT_JOBS:
         benchmark:
             f"{log_dir(_variant)}/benchmark/{_rule}.tsv"
         priority: variant_priority(_variant)
+        threads: 1
+        resources:
+            **variant_resources(_variant),
         params:
             module="twostep.stages",
             config=lambda wildcards, _p=variant_params(_variant): _p,

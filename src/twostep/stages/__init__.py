@@ -224,9 +224,9 @@ STAGES: dict[str, Stage] = {
         ),
         Stage(
             "summary",
-            inputs=("case", "summary", "slam_events", "validity", "table3"),
+            inputs=("case", "summary", "slam_events", "validity", "table3", "sea_statistics", "sea_slam_rates"),
             outputs=("summary_all", "validity_all", "summary_md", "summary_html"),
-            keys=(),
+            keys=("sea_states",),
         ),
         Stage(
             "ensemble",

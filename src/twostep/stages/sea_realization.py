@@ -153,12 +153,11 @@ def records(params: Mapping, paths: Paths, sea: Mapping, secs: list, lm: Mapping
 def whipping_moments(params: Mapping, paths: Paths, t, load_fb, secs, strips: Strips, x_cuts_m) -> np.ndarray:
     """Whipping moment (nt, n_cuts) [N m] at ``x_cuts_m`` from rest under the forebody loads
     ``load_fb`` (n_fb, nt) [N/m] of the strips ``secs``: the rigid and the elastic modes of the
-    moment (``whipping.n_elastic_modes``), as the whipping stage's."""
+    moment (``whipping.n_elastic_modes``), as the whipping stage's
+    (:func:`twostep.whipping.whipping_moments`, without the every-strip arrays)."""
     mm = modal_model(params, paths, with_accelerations=False)
-    load = np.zeros((t.size, len(strips)))
-    load[:, strips.index(np.array([s.strip for s in secs]))] = load_fb.T
-    res = whipping.whipping_response(t, load, **mm["model"], x_cuts_m=np.asarray(x_cuts_m), initial_state="rest",
-                                     inertia_modes=mm["vbm"])
+    res = whipping.whipping_moments(t, load_fb, strips.index(np.array([s.strip for s in secs])), **mm["model"],
+                                    x_cuts_m=np.asarray(x_cuts_m), inertia_modes=mm["vbm"], initial_state="rest")
     return res["moment_nm"]
 
 
@@ -228,7 +227,7 @@ def run_case(params: dict, paths: Paths, realization_id: str, sea: dict) -> None
     keys = ("threshold_velocity_coefficient", "bottom_model", "ochi_motter_k0", "momentum_slamming", "swell_up_factor")
     f_bottom, f_momentum, events = slamming.slam_strips(
         t, rec["r"], rec["v"], secs, relative_rate_m_s=rec["r_dot"], length_m=params["ship"]["length_m"],
-        water_density_kg_m3=params["ship"]["water_density_kg_m3"], **{k: p[k] for k in keys},
+        water_density_kg_m3=params["ship"]["water_density_kg_m3"], as_columns=True, **{k: p[k] for k in keys},
     )
     ev = event_columns(events)
     load_fb = f_bottom + f_momentum

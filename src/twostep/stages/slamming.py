@@ -138,10 +138,12 @@ def strip_sections(
 
 
 # --------------------------------------------------------------------------- tables
-def event_columns(events: list[dict]) -> dict[str, np.ndarray]:
-    """The event records of :func:`twostep.slamming.slam_strips` as the ``slam_events`` columns, in
-    time order (then strip, then kind; stable), forces in kN."""
+def event_columns(events) -> dict[str, np.ndarray]:
+    """The events of :func:`twostep.slamming.slam_strips` (records, or columns with ``as_columns``)
+    as the ``slam_events`` columns, in time order (then strip, then kind; stable), forces in kN."""
     def col(key, dtype=float):
+        if isinstance(events, dict):
+            return np.asarray(events[key]).astype(dtype)
         return np.array([e[key] for e in events], dtype=dtype)
 
     strip, t, kind = col("strip", int), col("t_s"), col("kind", object)
@@ -155,7 +157,7 @@ def event_columns(events: list[dict]) -> dict[str, np.ndarray]:
         "deadrise_deg": col("deadrise_deg"), "time_above_deck_s": col("time_above_deck_s"),
         "complete": col("complete", int),
     }
-    return {"event": np.arange(len(events)), **{k: a[order] for k, a in out.items()}}
+    return {"event": np.arange(strip.size), **{k: a[order] for k, a in out.items()}}
 
 
 def load_columns(t_s, sections: list[StripSection], f_bottom_n_m, f_momentum_n_m) -> dict[str, np.ndarray]:

@@ -221,8 +221,39 @@ def summary_cells(rows: list[dict]) -> tuple[list[str], list[list[str]]]:
 _RIGHT = [False, True, True, True, True, True, True, False, False]
 
 
-def summary_markdown(rows: list[dict]) -> str:
-    """``results/summary.md``: the table of :func:`case_row` rows, its legend and the failed checks."""
+#: The legend of the sea states' table.
+SEA_LEGEND = (
+    "Sea states: h, the hours of the realizations; the largest midship VBM in them, linear / two-step, sagging and hogging, "
+    "and its ratio, the whipping factor WF; the bottom slams per hour at the forward strip, counted and "
+    "by Ochi's closed form (results/seastates/<id>/)."
+)
+
+
+def sea_state_lines(sea_states: list[dict], stats: Mapping, rates: Mapping) -> list[str]:
+    """The summary's table of the sea states: id -> their ``sea_statistics`` and ``sea_slam_rates``."""
+    if not sea_states:
+        return []
+    header = ["sea state", "Hs m", "Tp s", "h", "VBM5 sag GN m", "WF", "VBM5 hog GN m", "WF", "slams/h", "Ochi"]
+    body = []
+    for sea in sea_states:
+        st, ra = stats[sea["id"]], rates[sea["id"]]
+        i = list(st["item"]).index("VBM5")
+        j = int(np.argmax(ra["x_m"]))
+        body.append([
+            sea["id"], f"{sea['hs_m']:g}", f"{sea['tp_s']:g}", f"{sea['duration_s'] * sea['realizations'] / 3600:g}",
+            f"{st['max_linear_sag'][i] / GIGA_KNM:.3f} / {st['max_two_step_sag'][i] / GIGA_KNM:.3f}",
+            f"{st['whipping_factor_sag'][i]:.2f}",
+            f"{st['max_linear_hog'][i] / GIGA_KNM:.3f} / {st['max_two_step_hog'][i] / GIGA_KNM:.3f}",
+            f"{st['whipping_factor_hog'][i]:.2f}",
+            f"{ra['slams_per_hour_simulated'][j]:.1f}", f"{ra['slams_per_hour_ochi'][j]:.1f}",
+        ])
+    right = [False] + [True] * (len(header) - 1)
+    return ["", *markdown_table(header, body, right), "", *textwrap.wrap(SEA_LEGEND, MAX_WIDTH)]
+
+
+def summary_markdown(rows: list[dict], sea: list[str] = ()) -> str:
+    """``results/summary.md``: the table of :func:`case_row` rows, its legend and the failed checks,
+    and the lines of the sea states (:func:`sea_state_lines`)."""
     lines = ["# twostep: summary of the run", ""]
     lines += markdown_table(*summary_cells(rows), _RIGHT)
     lines += [""] + textwrap.wrap(LEGEND, MAX_WIDTH)
@@ -231,6 +262,7 @@ def summary_markdown(rows: list[dict]) -> str:
         lines += ["", "Failed validity checks (results/validity.csv):"]
         for r in failed:
             lines += textwrap.wrap(f"- {r['case']}: {r['note']}", MAX_WIDTH, subsequent_indent="  ")
+    lines += list(sea)
     lines += ["", "Tables: results/summary.csv, results/validity.csv, results/benchmark/table3.csv."]
     return "\n".join(lines) + "\n"
 
@@ -329,7 +361,10 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
     io.write_tables(
         {"summary_all": (table, paths.output("summary_all")), "validity_all": (checks, paths.output("validity_all"))}
     )
-    text = summary_markdown(rows)
+    seas = params.get("sea_states", [])
+    stats = {x["id"]: io.read_table(paths.input("sea_statistics", x["id"]), "sea_statistics") for x in seas}
+    rates = {x["id"]: io.read_table(paths.input("sea_slam_rates", x["id"]), "sea_slam_rates") for x in seas}
+    text = summary_markdown(rows, sea_state_lines(seas, stats, rates))
     _write_text(text, paths.output("summary_md"))
     _write_text(summary_html(rows, checks, table3), paths.output("summary_html"))
     for line in text.splitlines():
