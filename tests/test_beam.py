@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid
 from scipy.optimize import brentq
 
 from twostep import beam, io, timoshenko
@@ -79,7 +80,7 @@ def s175_like(n_strips=40, aft=-1.66, fp=175.0):
     xc = 0.5 * (edges[1:] + edges[:-1])
     xi = xc / 175.0
     shape = np.interp(xi, [0.0, 0.25, 0.75, 1.0], [0.45, 1.0, 1.0, 0.35])
-    mass = 24.6e6 / np.trapezoid(shape, xc) * shape
+    mass = 24.6e6 / trapezoid(shape, xc) * shape
     taper = np.interp(xi, [0.0, 0.3, 0.7, 1.0], [0.2, 1.0, 1.0, 0.2])
     ei = 2.06e11 * 60.0 * taper
     kga = 7.9e10 * 1.0 * taper

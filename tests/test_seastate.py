@@ -230,7 +230,7 @@ def test_spectral_moments_of_the_wave_do_not_depend_on_the_speed():
         assert abs(m[0] / (HS**2 / 16) - 1) < 1e-4
     m_e = seastate.spectral_moments(w, seastate.encounter_omega(w, 10.0), np.ones((1, w.size)), s, (2,))
     we, s_e = seastate.encounter_spectrum(w, np.ones(w.size), s, 10.0)
-    assert m_e.shape == (1, 1) and abs(np.trapezoid(we**2 * s_e, we) / m_e[0, 0] - 1) < 1e-4
+    assert m_e.shape == (1, 1) and abs(integrate.trapezoid(we**2 * s_e, we) / m_e[0, 0] - 1) < 1e-4
 
 
 def test_synthesis_is_the_sum_of_its_components():
@@ -311,7 +311,7 @@ def test_the_encounter_jacobian_matters(s175):
     se = seastate.std_sampling_error(we, s_e, grid.duration_s)
     w = s175["w_tab"]
     s = spectrum(w)
-    wrong = np.trapezoid(s * seastate.encounter_jacobian(w, s175["U"]), w)
+    wrong = integrate.trapezoid(s * seastate.encounter_jacobian(w, s175["U"]), w)
     assert abs(rec[0].std() / math.sqrt(m[0]) - 1) < 3 * se
     assert abs(rec[0].std() / math.sqrt(wrong) - 1) > 10 * se
 
@@ -326,7 +326,7 @@ def test_std_sampling_error_against_repeated_realizations():
     w_d = seastate.wave_omega(we_d, U)
     _, s_e = seastate.encounter_spectrum(w_d, np.ones(w_d.size), spectrum(w_d), U)
     predicted = seastate.std_sampling_error(we_d, s_e, grid.duration_s)
-    m0 = np.trapezoid(s_e, we_d)
+    m0 = integrate.trapezoid(s_e, we_d)
     stds = np.array([seastate.synthesize(seastate.wave_components(grid, spectrum, seed), grid).std()
                      for seed in range(400)])
     measured = stds.std(ddof=1) / math.sqrt(m0)
@@ -365,7 +365,7 @@ def test_narrow_band_cycle_maxima_are_rayleigh_and_the_test_has_power():
                           ("broad", lambda w: np.where((w >= 0.3) & (w <= 3.0), 1 / 2.7, 0.0), (0.3, 3.0))):
         grid = seastate.record_grid(20 * 3600.0, 0.2, band[0], band[1], 0.0)
         wd = np.linspace(band[0], band[1], 4001)
-        m0, m2 = np.trapezoid(s(wd), wd), np.trapezoid(wd**2 * s(wd), wd)
+        m0, m2 = integrate.trapezoid(s(wd), wd), integrate.trapezoid(wd**2 * s(wd), wd)
         step = math.ceil(seastate.peak_decorrelation_time(wd, s(wd)) / seastate.zero_crossing_period(m0, m2))
         x = seastate.synthesize(seastate.wave_components(grid, s, seed=3), grid)
         peaks = seastate.cycle_peaks(x)

@@ -67,6 +67,14 @@ THEORIES = ("timoshenko", "euler_bernoulli")
 #: Keys of the ``modes`` config section that :func:`hull_modes` reads (the schema gives their defaults).
 MODES_KEYS = ("beam", "n_elements", "n_elastic_modes", "added_mass_factor", "section_gyradius_over_depth")
 
+#: Largest |eigenvalue| the two rigid modes may have, as a fraction of the first elastic one [-].
+#: Exactly 0 in exact arithmetic, they come out as roundoff, of order eps ||K|| ||M^-1||: 0.75e-6 to
+#: 1.5e-6 of the first elastic eigenvalue for the uniform Timoshenko beam without rotary inertia of
+#: tests/test_beam.py (the worst-conditioned mass matrix there) with numpy 1.23-2.4 and scipy
+#: 1.9-1.17, which a bound of 1e-6 failed by chance; a beam that is not free-free has its lowest
+#: eigenvalue of the order of the first elastic one, four orders above this bound.
+RIGID_EIGENVALUE_TOLERANCE = 1e-4
+
 # --------------------------------------------------------------------------- modes
 @dataclass(frozen=True)
 class Modes:
@@ -174,7 +182,7 @@ def _element_matrices(edges, f, n_elements, theory):
 def _eigenmodes(k, m, n_keep):
     """The ``n_keep`` lowest eigenpairs of K u = ω² M u, the two rigid eigenvalues set to 0."""
     lam, vec = scipy.linalg.eigh(k, m, subset_by_index=[0, n_keep - 1])
-    if not (abs(lam[0]) < 1e-6 * lam[2] and abs(lam[1]) < 1e-6 * lam[2]):
+    if not (abs(lam[0]) < RIGID_EIGENVALUE_TOLERANCE * lam[2] and abs(lam[1]) < RIGID_EIGENVALUE_TOLERANCE * lam[2]):
         raise RuntimeError(f"expected two zero-frequency rigid modes, got eigenvalues {lam[:3]!r} [rad^2/s^2]")
     lam[:2] = 0.0
     return lam, vec

@@ -28,6 +28,9 @@ from twostep.offsets import KEEL_TOLERANCE_M, HullError, Station
 from twostep.strips import COLUMNS as SECTION_COLUMNS
 from twostep.strips import Strips
 
+# numpy < 2.0 names the trapezoidal rule trapz (the same sum)
+_trapezoid = getattr(np, "trapezoid", None) or np.trapz
+
 __all__ = [
     "EXTENSION_STEP_M",
     "HullError",
@@ -170,7 +173,7 @@ def _section_integrals(z: np.ndarray, y: np.ndarray, level_m: float) -> tuple[fl
     zc = np.concatenate([z[below], [level_m]])
     yc = np.concatenate([y[below], [y_level]])
     b = 2.0 * yc
-    area = float(np.trapezoid(b, zc))
+    area = float(_trapezoid(b, zc))
     # exact first moment of a piecewise-linear breadth
     dz = np.diff(zc)
     moment = float(np.sum(dz * (b[:-1] * (2 * zc[:-1] + zc[1:]) + b[1:] * (zc[:-1] + 2 * zc[1:])) / 6.0))
@@ -434,7 +437,7 @@ def trapezoidal_mass_basis(x_m: np.ndarray, length_m: float, *, x_aft_m=None, x_
         for i, (a, b) in enumerate(zip(lo, hi)):
             if b > a:
                 pts = np.concatenate([[a], kinks[(kinks > a) & (kinks < b)], [b]])
-                out[:, i] = np.trapezoid(trapezoidal_mass_basis(pts, length_m), pts, axis=1)
+                out[:, i] = _trapezoid(trapezoidal_mass_basis(pts, length_m), pts, axis=1)
         return out / (np.asarray(x_fore_m, float) - np.asarray(x_aft_m, float))
     a, f = 0.25 * length_m, 0.75 * length_m
     x = np.asarray(x_m, float)
