@@ -6,7 +6,7 @@ motion driving a modal model of the flexible hull girder (whipping), superposed 
 """
 
 #: The package version (the one source of it: pyproject.toml reads it from here).
-__version__ = "0.2.0"
+__version__ = "0.3.0"
 
 #: Acceleration of gravity [m/s^2].
 GRAVITY_M_S2 = 9.81
