@@ -50,6 +50,7 @@ from twostep import GRAVITY_M_S2, io, slamming, whipping
 from twostep.config import load_config
 from twostep.quantities import station_x_m
 from twostep.response import case_response
+from twostep.stages import Paths
 from twostep.stages import slamming as slam_stage
 from twostep.stages import whipping as whip_stage
 from twostep.strips import Strips
@@ -116,27 +117,8 @@ def forebody_record(results: Path, config: dict, *, hours: float, n_components: 
 
 
 def modal_model(results: Path, config: dict, strips: Strips) -> dict:
-    """The wet modes on the strips as :func:`twostep.stages.whipping.case_model` builds them."""
-    freq = io.read_table(results / "modes/frequencies.csv", "mode_frequencies")
-    shapes = io.read_table(results / "modes/shapes.csv", "mode_shapes")
-    wet_mass = whip_stage.wet_mass_of(io.read_table(results / "modes/wet_mass.csv", "wet_mass"), strips, "wet_mass.csv")
-    vbm_pos, acc_pos = whip_stage.kept_modes(freq, config), whip_stage.acceleration_modes(freq, config)
-    keep = np.union1d(vbm_pos, acc_pos)
-    keep = keep[np.argsort(freq["mode"][keep].astype(int), kind="stable")]
-    modes = freq["mode"][keep].astype(int)
-    zeta = whipping.damping_ratio(config["whipping"]["log_decrement"])
-    length = float(config["ship"]["length_m"])
-    x, width = strips.x_m, strips.width_m
-    phi_all, gen_mass = whipping.strip_consistent_modes(
-        whip_stage.mode_shapes_at(shapes, modes, np.concatenate([x, [0.0, length]])),
-        np.concatenate([wet_mass * width, np.zeros(2)]), n_rigid=int((modes < 2).sum()),
-    )
-    return {
-        "model": {"x_m": x, "width_m": width, "wet_mass_kg_m": wet_mass, "shapes": phi_all[:, : x.size],
-                  "omega_rad_s": 2 * np.pi * freq["wet_hz"][keep], "zeta": np.where(modes >= 2, zeta, 0.0),
-                  "generalised_mass_kg": gen_mass},
-        "vbm": np.isin(keep, vbm_pos), "acc": np.isin(keep, acc_pos), "phi_ends": phi_all[:, x.size :],
-    }
+    """The wet modes on the strips as the whipping stage builds them (:func:`twostep.stages.whipping.modal_model`)."""
+    return whip_stage.modal_model(config, Paths(results.parent))
 
 
 def reference_loop() -> float:

@@ -26,23 +26,16 @@ from pathlib import Path  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
+sys.path.insert(0, str(REPO / "benchmarks"))
 
 import numpy as np  # noqa: E402
 
+from bench_workflow import reference_loop_s  # noqa: E402  the machine reference of every benchmark
 from conftest import Pipeline, s175_config  # noqa: E402
 from twostep import slamming  # noqa: E402
 from twostep.config import realizations  # noqa: E402
 from twostep.stages import run_stage, stage_params  # noqa: E402
 from twostep.stages import sea_realization as sr  # noqa: E402
-
-
-def reference_loop_s() -> float:
-    """Seconds of a pure-Python loop of 2e7 additions (the reference of bench_workflow.py)."""
-    t0 = time.perf_counter()
-    s = 0
-    for i in range(20_000_000):
-        s += i
-    return time.perf_counter() - t0
 
 
 class Clock:
