@@ -93,14 +93,9 @@ class Pipeline:
         return self.paths.output(key, case)
 
     def stage(self, name: str, cases=None):
-        from twostep.config import cases as all_cases
-        from twostep.config import realizations
-        from twostep.stages import run_stage, stage_params
+        from twostep.stages import job_cases, run_stage, stage_params
 
-        from twostep.stages import STAGES
-
-        by_realization = name in STAGES and STAGES[name].per_case and STAGES[name].unit == "realization"
-        known = realizations(self.cfg) if by_realization else all_cases(self.cfg)
+        known = job_cases(self.cfg, name)
         chosen = known if cases is None else {c: known[c] for c in cases}
         run_stage(name, stage_params(self.cfg, name), self.paths, chosen)
         return self

@@ -151,15 +151,15 @@ def test_linear_moment_peaks_are_rayleigh(default_sea):
     are independent (k from the decorrelation of the wave groups, twostep.seastate); the two-step
     sagging peaks, which the slams raise, do not."""
     from twostep import seastate
-    from twostep.stages.sea_realization import item_transfer, linear_model, spectrum_of, transfer_at
-    from twostep.stages.sea_statistics import moment_grid
+    from twostep.stages.sea_realization import linear_model, spectrum_of
+    from twostep.stages.sea_statistics import spectral_model
 
     pipe, sid = default_sea
     sea = pipe.cfg["sea_states"][0]
     lm = linear_model(pipe.cfg, pipe.paths)
-    omega, omega_e = moment_grid(lm)
-    h = item_transfer(lm, transfer_at(lm, omega), omega)["VBM5"]
-    s_e = np.abs(h) ** 2 * spectrum_of(sea)(omega) / seastate.encounter_jacobian(omega, lm["speed_m_s"])
+    model = spectral_model(lm, [lm["length_m"]])
+    omega = model["omega"]
+    omega_e, s_e = seastate.encounter_spectrum(omega, model["items"]["VBM5"], spectrum_of(sea)(omega), lm["speed_m_s"])
     st = table(pipe, "sea_statistics", sid)
     i = list(st["item"]).index("VBM5")
     k = math.ceil(seastate.peak_decorrelation_time(omega_e, s_e) / st["tz_s"][i])

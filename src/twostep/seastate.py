@@ -52,13 +52,12 @@ from typing import Mapping
 
 import numpy as np
 import scipy.fft
+import scipy.integrate
 import scipy.interpolate
 import scipy.stats
 
 from twostep import GRAVITY_M_S2
 
-# numpy < 2.0 names the trapezoidal rule trapz (the same sum)
-_trapezoid = getattr(np, "trapezoid", None) or np.trapz
 
 #: The wave spectra of :func:`wave_spectrum`.
 SPECTRA = ("jonswap", "pierson_moskowitz")
@@ -499,7 +498,7 @@ def spectral_moments(omega, omega_e, h, s_wave, orders=(0, 2, 4)) -> np.ndarray:
     if np.any(np.diff(w) <= 0):
         raise ValueError("spectral_moments: omega must be increasing")
     p = np.abs(h) ** 2 * s
-    return np.stack([_trapezoid(we**int(n) * p, w, axis=-1) for n in orders], axis=-1)
+    return np.stack([scipy.integrate.trapezoid(we**int(n) * p, w, axis=-1) for n in orders], axis=-1)
 
 
 def encounter_spectrum(omega, h, s_wave, speed_m_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -845,8 +844,8 @@ def std_sampling_error(omega_e, s_response_e, duration_s: float) -> float | np.n
     t = _positive("duration_s", duration_s)
     if we.ndim != 1 or s.shape[-1] != we.size:
         raise ValueError(f"std_sampling_error: omega_e {we.shape} and s_response_e {s.shape} disagree")
-    m0 = _trapezoid(s, we, axis=-1)
-    s2 = _trapezoid(s**2, we, axis=-1)
+    m0 = scipy.integrate.trapezoid(s, we, axis=-1)
+    s2 = scipy.integrate.trapezoid(s**2, we, axis=-1)
     with np.errstate(divide="ignore", invalid="ignore"):
         out = np.where(m0 > 0, 0.5 * np.sqrt(2.0 * np.pi / t * s2) / np.where(m0 > 0, m0, 1.0), np.nan)
     return float(out) if out.ndim == 0 else out
@@ -939,8 +938,8 @@ def peak_decorrelation_time(omega_e, s_response_e, level: float = 0.05) -> float
         raise ValueError(f"peak_decorrelation_time: omega_e {we.shape} increasing and s_response_e {s.shape} of the same length")
     if not 0 < level < 1:
         raise ValueError(f"level = {level!r}: expected 0 < level < 1")
-    m0 = _trapezoid(s, we)
-    m2 = _trapezoid(s * we**2, we)
+    m0 = scipy.integrate.trapezoid(s, we)
+    m2 = scipy.integrate.trapezoid(s * we**2, we)
     if not (m0 > 0 and m2 > 0):
         raise ValueError("peak_decorrelation_time: the spectrum holds no variance")
     tz = 2 * np.pi * np.sqrt(m0 / m2)
@@ -954,7 +953,7 @@ def peak_decorrelation_time(omega_e, s_response_e, level: float = 0.05) -> float
     rho2 = np.empty(tau.size)
     for i in range(0, tau.size, 256):
         t = tau[i:i + 256, None]
-        rho2[i:i + 256] = np.abs(_trapezoid(s[None, :] * np.exp(1j * t * we[None, :]), we, axis=-1) / m0) ** 2
+        rho2[i:i + 256] = np.abs(scipy.integrate.trapezoid(s[None, :] * np.exp(1j * t * we[None, :]), we, axis=-1) / m0) ** 2
     above = np.flatnonzero(rho2 >= level)
     if above[-1] == tau.size - 1:
         raise ValueError(

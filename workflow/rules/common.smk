@@ -33,6 +33,8 @@ CASE_PARAMS = cases(config)
 BATCHES = batches(CASES, config["jobs"]["cases_per_batch"])
 # the realizations of the sea states: id (hs5p8_tp10p6/r1) -> the sea state's keys and the realization's number
 REALIZATION_PARAMS = realizations(config)
+# every id a job may run on (a wave case or a realization) -> its parameters
+JOB_PARAMS = {**CASE_PARAMS, **REALIZATION_PARAMS}
 REALIZATION_BATCHES = batches(
     list(REALIZATION_PARAMS), config["jobs"]["realizations_per_batch"]
 )
@@ -52,8 +54,7 @@ def job_config(variant):
 def cases_json(ids):
     """The parameters of the case (or realization) ids ``ids`` as JSON, for a job's --cases-json."""
     # in config order (the order of the tables and figures), each case's keys sorted
-    every = {**CASE_PARAMS, **REALIZATION_PARAMS}
-    return json.dumps({c: dict(sorted(every[c].items())) for c in ids})
+    return json.dumps({c: dict(sorted(JOB_PARAMS[c].items())) for c in ids})
 
 
 def job_inputs(name, ids):

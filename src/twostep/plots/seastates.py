@@ -25,11 +25,7 @@ import numpy as np
 from twostep import io
 from twostep.config import realization_id
 from twostep.plots import new_figure, save
-from twostep.stages import PLOTS, Paths, main
-
-
-def _values(table: Mapping, quantity: str) -> float:
-    return float(np.asarray(table["value"])[list(table["quantity"]).index(quantity)])
+from twostep.stages import PLOTS, Paths, case_values, main
 
 
 def exceedance(peaks):
@@ -132,9 +128,9 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
     for sea in params["sea_states"]:
         sid = sea["id"]
         exc, rates_png, hist_png = (Path(paths.root) / t.replace("{sea_state}", sid) for t in templates)
-        info = io.read_table(paths.input("sea_state", sid), "sea_state")
+        info = case_values(io.read_table(paths.input("sea_state", sid), "sea_state"))
         name = {"jonswap": f"JONSWAP \u03b3 = {sea['gamma']:g}", "pierson_moskowitz": "Pierson-Moskowitz"}[sea["spectrum"]]
-        hours = _values(info, "duration_s") * _values(info, "realizations") / 3600.0
+        hours = info["duration_s"] * info["realizations"] / 3600.0
         head = f"{ship}, {sid}: Hs = {sea['hs_m']:g} m, Tp = {sea['tp_s']:g} s, {name}, head seas, {hours:g} h"
         stats = io.read_table(paths.input("sea_statistics", sid), "sea_statistics")
         plot_exceedance(head, io.read_table(paths.input("sea_peaks", sid), "sea_peaks"), stats, exc)

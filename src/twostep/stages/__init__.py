@@ -553,12 +553,18 @@ def unit_ids(config: Mapping, name: str, ids) -> dict[str, list[str]]:
     return {"case": list(ids), "realization": list(realizations(config)), "sea_state": list(sea_states(config))}
 
 
-def job_ids(config: Mapping, name: str) -> list[str]:
-    """Every id stage or plot ``name`` runs on: the realization ids of a per-realization stage, else the case ids."""
-    from twostep.config import case_ids, realizations
+def job_cases(config: Mapping, name: str) -> dict[str, dict]:
+    """Every id stage or plot ``name`` runs on, with its parameters: the realizations of a
+    per-realization stage (:func:`twostep.config.realizations`), else the wave cases."""
+    from twostep.config import cases, realizations
 
     job = _job(name)
-    return list(realizations(config)) if job.per_case and getattr(job, "unit", "case") == "realization" else case_ids(config)
+    return realizations(config) if job.per_case and getattr(job, "unit", "case") == "realization" else cases(config)
+
+
+def job_ids(config: Mapping, name: str) -> list[str]:
+    """The ids of :func:`job_cases`, in config order."""
+    return list(job_cases(config, name))
 
 
 def stage_tables(name: str, config: Mapping, cases, which: str, *, variant: str | None = None,
@@ -699,13 +705,11 @@ def main(name: str, argv: list[str] | None = None) -> int:
     ap.add_argument("--reused", default="", help="with --variant: the table keys read from the base run, comma-separated")
     args = ap.parse_args(argv)
     if args.config:
-        from twostep.config import cases as config_cases
-        from twostep.config import load_config, realizations
+        from twostep.config import load_config
 
         config = load_config(args.config)
         params = stage_params(config, name)
-        per_realization = name in STAGES and STAGES[name].per_case and STAGES[name].unit == "realization"
-        all_cases = realizations(config) if per_realization else config_cases(config)
+        all_cases = job_cases(config, name)
     else:
         params = json.loads(args.params)
         all_cases = json.loads(args.cases_json) if args.cases_json else {}

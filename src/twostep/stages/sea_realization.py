@@ -216,7 +216,8 @@ def run_case(params: dict, paths: Paths, realization_id: str, sea: dict) -> None
     """One realization: linear records, slam events and loads, whipping, the two-step moments."""
     p = params["slamming"]
     strips, secs = forebody_sections(params, paths)
-    rec = records(params, paths, sea, secs)
+    lm = linear_model(params, paths)
+    rec = records(params, paths, sea, secs, lm)
     t, grid = rec["t"], rec["grid"]
     log.info(
         "realization %d of %s: Hs %.3g m, Tp %.3g s (%s), %.0f s at %.4g s (%d samples), %d components from %.4g to "
@@ -232,8 +233,7 @@ def run_case(params: dict, paths: Paths, realization_id: str, sea: dict) -> None
     ev = event_columns(events)
     load_fb = f_bottom + f_momentum
     del f_bottom, f_momentum
-    lm_cuts = np.array(list(station_x_m(float(params["ship"]["length_m"])).values()))
-    whip = whipping_moments(params, paths, t, load_fb, secs, strips, lm_cuts) / 1e3  # (nt, 3) kN m
+    whip = whipping_moments(params, paths, t, load_fb, secs, strips, lm["x_cuts_m"]) / 1e3  # (nt, 3) kN m
     two_step = {item: rec["items"][item] + whip[:, list(STATIONS).index(st)] for item, st in VBM_STATIONS.items()}
     for kind in ("bottom", "bottom_entry", "momentum"):
         log.info("%s events: %d", kind, int((ev["kind"] == kind).sum()))

@@ -21,7 +21,7 @@ import numpy as np
 from twostep import io, seastate, slamming
 from twostep.config import realization_id
 from twostep.quantities import ITEMS, VBM_STATIONS
-from twostep.stages import Paths, main
+from twostep.stages import Paths, case_values, main
 from twostep.stages.sea_realization import item_transfer, linear_model, point_transfer, spectrum_of, transfer_at
 from twostep.stages.slamming import forebody_mask
 from twostep.strips import Strips
@@ -33,21 +33,24 @@ log = logging.getLogger(__name__)
 N_MOMENT_FREQUENCIES = 4001
 
 
-def moment_grid(lm: Mapping) -> tuple[np.ndarray, np.ndarray]:
-    """The uniform wave-frequency grid of the moments over the band of the transfer functions, and
-    its encounter frequencies [rad/s]."""
+def spectral_model(lm: Mapping, x_m) -> dict:
+    """What the moments of every sea state take and no sea state changes: the uniform wave-frequency
+    grid over the band of the transfer functions (:data:`N_MOMENT_FREQUENCIES`), its encounter
+    frequencies, the transfer functions of the Table 3 items there (``items``, item -> (n,)) and those
+    of the relative motion and its ship-frame rate at the points ``x_m`` (``r``, ``r_dot``, (n_x, n))."""
     omega = np.linspace(lm["omega"][0], lm["omega"][-1], N_MOMENT_FREQUENCIES)
-    return omega, seastate.encounter_omega(omega, lm["speed_m_s"])
+    h = transfer_at(lm, omega)
+    pt = point_transfer(lm, h, omega, x_m)
+    return {"omega": omega, "omega_e": seastate.encounter_omega(omega, lm["speed_m_s"]),
+            "items": item_transfer(lm, h, omega), "r": pt["r"], "r_dot": pt["r_dot"]}
 
 
-def sea_state_table(sea: Mapping, lm: Mapping, params: Mapping) -> dict:
-    """The ``sea_state`` table (quantity, value, unit) of sea state ``sea``."""
-    spectrum = spectrum_of(sea)
-    omega, omega_e = moment_grid(lm)
+def sea_state_table(sea: Mapping, lm: Mapping, model: Mapping, params: Mapping) -> dict:
+    """The ``sea_state`` table (quantity, value, unit) of sea state ``sea`` (``model``: :func:`spectral_model`)."""
+    omega, omega_e = model["omega"], model["omega_e"]
     total = sea["hs_m"] ** 2 / 16.0  # the spectrum's m0 over 0 .. inf (twostep.seastate.wave_spectrum)
-    s = spectrum(omega)
-    band = float(np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(omega)))
-    m = seastate.spectral_moments(omega, omega_e, np.ones((1, omega.size)), s)[0]
+    m = seastate.spectral_moments(omega, omega_e, np.ones(omega.size), spectrum_of(sea)(omega))  # of the wave itself
+    band = float(m[0])
     grid = seastate.record_grid(sea["duration_s"], float(params["linear"]["time_step_s"]), lm["omega"][0], lm["omega"][-1],
                                 lm["speed_m_s"])
     rows = [
@@ -67,19 +70,18 @@ def sea_state_table(sea: Mapping, lm: Mapping, params: Mapping) -> dict:
     }
 
 
-def statistics_table(sea: Mapping, lm: Mapping, responses: list[Mapping]) -> dict:
-    """The ``sea_statistics`` columns of sea state ``sea`` from the spectra and the realizations' ``responses``."""
-    omega, omega_e = moment_grid(lm)
+def statistics_table(sea: Mapping, lm: Mapping, model: Mapping, responses: list[Mapping]) -> dict:
+    """The ``sea_statistics`` columns of sea state ``sea`` from the spectra (``model``: :func:`spectral_model`)
+    and the realizations' ``responses``."""
+    omega = model["omega"]
     s = spectrum_of(sea)(omega)
-    h = item_transfer(lm, transfer_at(lm, omega), omega)
     items = list(ITEMS)
-    m = seastate.spectral_moments(omega, omega_e, np.array([h[i] for i in items]), s)  # (n_items, 3)
+    h = np.array([model["items"][i] for i in items])
+    m = seastate.spectral_moments(omega, model["omega_e"], h, s)  # (n_items, 3)
     duration = float(sea["duration_s"])
-    total = duration * len(responses)
     # the response spectra over the encounter frequency, for the sampling error of the std
-    jac = np.gradient(omega_e, omega)
-    s_e = np.array([np.abs(h[i]) ** 2 * s / jac for i in items])
-    err = np.array([seastate.std_sampling_error(omega_e, se, total) for se in s_e])
+    omega_e, s_e = seastate.encounter_spectrum(omega, h, s, lm["speed_m_s"])
+    err = seastate.std_sampling_error(omega_e, s_e, duration * len(responses))
 
     def over(col, fn):
         return np.array([fn([float(r[col][r["item"] == i][0]) for r in responses]) for i in items])
@@ -102,21 +104,20 @@ def statistics_table(sea: Mapping, lm: Mapping, responses: list[Mapping]) -> dic
     }
 
 
-def slam_rates_table(sea: Mapping, lm: Mapping, params: Mapping, strips: Strips, events: list[Mapping]) -> dict:
-    """The ``sea_slam_rates`` columns: the bottom slams counted per forebody strip and Ochi's rate."""
+def slam_rates_table(sea: Mapping, lm: Mapping, model: Mapping, params: Mapping, forebody: Mapping,
+                     events: list[Mapping]) -> dict:
+    """The ``sea_slam_rates`` columns: the bottom slams counted per forebody strip (``forebody``: their
+    ``strip``, ``x_m``, ``draught_m``, the points of ``model``) and Ochi's rate."""
     p = params["slamming"]
-    keep = forebody_mask(strips.x_m, length_m=lm["length_m"], forebody_from_x_over_l=p["forebody_from_x_over_l"])
-    x, ids, draught = strips.x_m[keep], strips.strip[keep], strips.draught_m[keep]
-    omega, omega_e = moment_grid(lm)
-    s = spectrum_of(sea)(omega)
-    pt = point_transfer(lm, transfer_at(lm, omega), omega, x)
+    ids, x, draught = forebody["strip"], forebody["x_m"], forebody["draught_m"]
     c = float(p["swell_up_factor"])
-    m_r = seastate.spectral_moments(omega, omega_e, c * pt["r"], s, orders=(0,))[:, 0]
-    m_rd = seastate.spectral_moments(omega, omega_e, c * pt["r_dot"], s, orders=(0,))[:, 0]
+    m = seastate.spectral_moments(model["omega"], model["omega_e"], c * np.stack([model["r"], model["r_dot"]]),
+                                  spectrum_of(sea)(model["omega"]), orders=(0,))[..., 0]
+    m_r, m_rd = m  # the variances of r and of its ship-frame rate, per strip
     v_star = slamming.threshold_velocity(lm["length_m"], p["threshold_velocity_coefficient"])
     hours = float(sea["duration_s"]) * len(events) / 3600.0
-    counts = np.array([sum(int(np.sum((np.asarray(e["kind"]) == "bottom") & (np.asarray(e["strip"]) == sid))) for e in events)
-                       for sid in ids])
+    slammed = np.concatenate([np.asarray(e["strip"])[np.asarray(e["kind"]) == "bottom"] for e in events])
+    counts = np.array([int(np.sum(slammed == sid)) for sid in ids])
     return {
         "strip": ids.astype(int), "x_m": x, "draught_m": draught, "sigma_r_m": np.sqrt(m_r), "sigma_r_dot_m_s": np.sqrt(m_rd),
         "threshold_velocity_m_s": np.full(x.size, v_star), "slams": counts, "slams_per_hour_simulated": counts / hours,
@@ -135,6 +136,10 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
     """The statistics of every sea state of ``params['sea_states']``."""
     lm = linear_model(params, paths)
     strips = Strips.from_columns(io.read_table(paths.input("sections"), "sections"))
+    keep = forebody_mask(strips.x_m, length_m=lm["length_m"],
+                         forebody_from_x_over_l=params["slamming"]["forebody_from_x_over_l"])
+    forebody = {"strip": strips.strip[keep], "x_m": strips.x_m[keep], "draught_m": strips.draught_m[keep]}
+    model = spectral_model(lm, forebody["x_m"])
     out = {}
     for sea in params["sea_states"]:
         sid = sea["id"]
@@ -142,10 +147,10 @@ def run(params: dict, paths: Paths, cases: dict) -> None:
         responses = [io.read_table(paths.input("sea_responses", r), "sea_responses") for r in rids]
         events = [io.read_table(paths.input("sea_slam_events", r), "sea_slam_events") for r in rids]
         peaks = [io.read_table(paths.input("sea_cycle_peaks", r), "sea_cycle_peaks") for r in rids]
-        info = sea_state_table(sea, lm, params)
-        stats = statistics_table(sea, lm, responses)
-        rates = slam_rates_table(sea, lm, params, strips, events)
-        frac = float(info["value"][list(info["quantity"]).index("variance_fraction_in_band")])
+        info = sea_state_table(sea, lm, model, params)
+        stats = statistics_table(sea, lm, model, responses)
+        rates = slam_rates_table(sea, lm, model, params, forebody, events)
+        frac = case_values(info)["variance_fraction_in_band"]
         log.info("sea state %s: %d realizations of %.0f s; %.1f %% of the wave variance within the transfer functions' band",
                  sid, len(rids), sea["duration_s"], 100 * frac)
         for i, item in enumerate(stats["item"]):
